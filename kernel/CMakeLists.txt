@@ -2,9 +2,11 @@
 # workflow parsing, validation and execution. Plugins link to it.
 add_library(basinmesh_kernel SHARED
   src/atomic_file.cpp
+  src/cell_geometry.cpp
   src/data.cpp
   src/diagnostic.cpp
   src/executor.cpp
+  src/grid_stack.cpp
   src/json_writer.cpp
   src/parameter.cpp
   src/plugin_loader.cpp

@@ -1,1 +1,7 @@
+# One folder per stage family, in pipeline order.
 add_subdirectory(sources)
+add_subdirectory(unfolders)
+add_subdirectory(gridders)
+add_subdirectory(matchers)
+add_subdirectory(mappers)
+add_subdirectory(assemblers)

@@ -2,32 +2,41 @@
 // ni x nj nodes on every horizon: node (i,j) of every horizon forms a column,
 // the ijk structure. Neighbours are implicit in (i,j); arrays are contiguous.
 #include <basinmesh/data/basin_model.hpp>
+#include <basinmesh/data/unfolded_model.hpp>
 
+#include <array>
 #include <memory>
 
 namespace basinmesh {
 
 enum NodeFlag : std::uint8_t {
   kBorder = 1U << 0U,
-  kFaultPath = 1U << 1U,
-  kSplit = 1U << 2U,
-  kRigid = 1U << 3U,
-  kCorner = 1U << 4U,
+  kFaultPath = 1U << 1U,  // on a fault path (matched)
+  kCorner = 1U << 2U,
+  kRigid = 1U << 3U,  // aligners and smoothers leave it where it is
 };
 
-// The second copy of a node that a fault splits: one copy per lip.
+// The grid edges leaving node (i,j): to (i+1,j), to (i,j+1), and the two
+// diagonals of quad (i,j): (i,j)-(i+1,j+1) and (i+1,j)-(i,j+1).
+enum GridEdge : std::uint8_t { kEast = 0, kNorth = 1, kDiagonal = 2, kAntiDiagonal = 3 };
+
+// A further copy of a node that faults split: one copy per side (see node_copy).
 struct SplitCopy {
-  std::uint32_t node = 0;   // j * ni + i
-  Vec3 xyz{};               // position on the other lip
+  std::uint32_t node = 0;  // j * ni + i
+  std::uint8_t copy = 1;   // 1.. (copy 0 is HorizonGrid::xyz)
+  Vec3 xyz{};
   std::int32_t block = -1;  // fault block on that side
 };
 
 struct HorizonGrid {
   std::vector<Vec2> uv;   // reference (unfolded) position, ni*nj
-  std::vector<Vec3> xyz;  // 3D position, ni*nj
+  std::vector<Vec3> xyz;  // 3D position of copy 0, ni*nj (empty before mapping)
   std::vector<std::uint8_t> flags;
-  std::vector<std::int32_t> block;  // fault block of the node (first copy)
-  std::vector<SplitCopy> splits;
+  // Per node, per GridEdge: the fault the edge lies on, or -1. Fault edges are
+  // the walls that split nodes and cut quads along a diagonal.
+  std::vector<std::array<std::int16_t, 4>> edge_fault;
+  std::vector<std::int32_t> block;  // fault block of copy 0
+  std::vector<SplitCopy> splits;    // sorted by (node, copy)
 };
 
 class BASINMESH_API GridStack : public DataOf<GridStack> {
@@ -36,13 +45,33 @@ class BASINMESH_API GridStack : public DataOf<GridStack> {
 
   std::uint32_t ni = 0;
   std::uint32_t nj = 0;
-  std::vector<HorizonGrid> horizons;        // top to bottom
-  std::shared_ptr<const BasinModel> model;  // where the grids came from
+  std::vector<HorizonGrid> horizons;              // top to bottom
+  std::shared_ptr<const BasinModel> model;        // where the grids came from
+  std::shared_ptr<const UnfoldedModel> unfolded;  // the map back to 3D
 
   [[nodiscard]] std::size_t node(std::uint32_t i, std::uint32_t j) const {
     return static_cast<std::size_t>(j) * ni + i;
   }
   [[nodiscard]] std::size_t nodes_per_horizon() const { return static_cast<std::size_t>(ni) * nj; }
 };
+
+// The eight angular sectors around a node, counter-clockwise from +i: sector s
+// lies between directions s and s+1 of (E, NE, N, NW, W, SW, S, SE). Quad
+// (i,j) holds sectors 0-1 of its corner (i,j), 2-3 of (i+1,j), 4-5 of
+// (i+1,j+1) and 6-7 of (i,j+1).
+//
+// The copy of node (i,j) a sector uses: fault edges (and the grid's border)
+// cut the sectors around a node into groups, numbered counter-clockwise from
+// the first cut after direction E; copy g serves group g. A node no fault
+// edge cuts twice has one copy.
+BASINMESH_API std::uint8_t node_copy(const GridStack& grids, const HorizonGrid& grid, std::uint32_t i, std::uint32_t j,
+                                     int sector);
+// How many copies node (i,j) has.
+BASINMESH_API std::uint8_t node_copy_count(const GridStack& grids, const HorizonGrid& grid, std::uint32_t i,
+                                           std::uint32_t j);
+// The position of a copy.
+BASINMESH_API const Vec3& copy_xyz(const HorizonGrid& grid, std::size_t node, std::uint8_t copy);
+// The fault block of a copy.
+BASINMESH_API std::int32_t copy_block(const HorizonGrid& grid, std::size_t node, std::uint8_t copy);
 
 }  // namespace basinmesh

@@ -1,0 +1,24 @@
+#pragma once
+// Corner Jacobians and volumes of the standard cells, in VTK node order: the
+// one definition every stage that checks or reports cells uses.
+//
+// Scaled Jacobian at a corner: det(e1, e2, e3) / (|e1| |e2| |e3|) with the
+// corner's three edges in the order that makes a right-handed cell positive;
+// the cell's value is the minimum over its corners (hexahedron 8, wedge 6,
+// tetrahedron 4, pyramid: the 4 base corners with their apex edge). 1 for a
+// unit cube and for a right prism's right-angled corners, <= 0 when inverted.
+// No per-type normalisation (Verdict scales tets and wedges so the equilateral
+// cell scores 1); this is the sign-exact, comparable-across-runs form.
+#include <basinmesh/data/volume_mesh.hpp>
+
+#include <span>
+
+namespace basinmesh {
+
+BASINMESH_API double scaled_jacobian(CellType type, std::span<const Vec3> corners);
+
+// Volume of the cell with bilinear quad faces (the trilinear hexahedron, the
+// bilinear-sided wedge), exact by Gauss quadrature of det J.
+BASINMESH_API double cell_volume(CellType type, std::span<const Vec3> corners);
+
+}  // namespace basinmesh

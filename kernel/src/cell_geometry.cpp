@@ -1,0 +1,114 @@
+#include <basinmesh/data/cell_geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace basinmesh {
+namespace {
+
+using Triple = std::array<int, 4>;  // corner, then its three edge ends
+
+constexpr std::array<Triple, 8> kHex{
+    {{0, 1, 3, 4}, {1, 2, 0, 5}, {2, 3, 1, 6}, {3, 0, 2, 7}, {4, 7, 5, 0}, {5, 4, 6, 1}, {6, 5, 7, 2}, {7, 6, 4, 3}}};
+// VTK's wedge: triangle 0,1,2 is clockwise seen from triangle 3,4,5.
+constexpr std::array<Triple, 6> kWedge{
+    {{0, 2, 1, 3}, {1, 0, 2, 4}, {2, 1, 0, 5}, {3, 4, 5, 0}, {4, 5, 3, 1}, {5, 3, 4, 2}}};
+constexpr std::array<Triple, 4> kTetra{{{0, 1, 2, 3}, {1, 2, 0, 3}, {2, 0, 1, 3}, {3, 0, 2, 1}}};
+// VTK's pyramid: base 0,1,2,3 counter-clockwise seen from the apex 4.
+constexpr std::array<Triple, 4> kPyramid{{{0, 1, 3, 4}, {1, 2, 0, 4}, {2, 3, 1, 4}, {3, 0, 2, 4}}};
+
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double det(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+double norm(const Vec3& a) { return std::hypot(a[0], a[1], a[2]); }
+
+template <std::size_t N>
+double min_corner(const std::array<Triple, N>& corners, std::span<const Vec3> p) {
+  double worst = std::numeric_limits<double>::max();
+  for (const auto& t : corners) {
+    const Vec3 a = minus(p[t[1]], p[t[0]]);
+    const Vec3 b = minus(p[t[2]], p[t[0]]);
+    const Vec3 c = minus(p[t[3]], p[t[0]]);
+    const double lengths = norm(a) * norm(b) * norm(c);
+    worst = std::min(worst, lengths > 0 ? det(a, b, c) / lengths : 0.0);
+  }
+  return worst;
+}
+
+// Trilinear map of the unit cube onto the hexahedron: det J at (r, s, t).
+double hex_det(std::span<const Vec3> p, double r, double s, double t) {
+  Vec3 dr{}, ds{}, dt{};
+  const std::array<std::array<int, 3>, 8> sign{
+      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}};
+  for (int k = 0; k < 8; ++k) {
+    const double a = 0.5 * (1 + sign[k][0] * (2 * r - 1));
+    const double b = 0.5 * (1 + sign[k][1] * (2 * s - 1));
+    const double c = 0.5 * (1 + sign[k][2] * (2 * t - 1));
+    for (int d = 0; d < 3; ++d) {
+      dr[d] += sign[k][0] * b * c * p[k][d];
+      ds[d] += sign[k][1] * a * c * p[k][d];
+      dt[d] += sign[k][2] * a * b * p[k][d];
+    }
+  }
+  return det(dr, ds, dt);
+}
+
+// Wedge as triangle (r, s) x segment t, VTK order: det J at (r, s, t).
+double wedge_det(std::span<const Vec3> p, double r, double s, double t) {
+  const std::array<double, 3> w{1 - r - s, r, s};
+  Vec3 dr{}, ds{}, dt{};
+  for (int d = 0; d < 3; ++d) {
+    dr[d] = (1 - t) * (p[1][d] - p[0][d]) + t * (p[4][d] - p[3][d]);
+    ds[d] = (1 - t) * (p[2][d] - p[0][d]) + t * (p[5][d] - p[3][d]);
+    for (int k = 0; k < 3; ++k) dt[d] += w[k] * (p[k + 3][d] - p[k][d]);
+  }
+  return -det(dr, ds, dt);  // VTK's base is clockwise seen from the top
+}
+
+}  // namespace
+
+double scaled_jacobian(CellType type, std::span<const Vec3> corners) {
+  switch (type) {
+    case CellType::hexahedron:
+      return min_corner(kHex, corners);
+    case CellType::wedge:
+      return min_corner(kWedge, corners);
+    case CellType::tetra:
+      return min_corner(kTetra, corners);
+    case CellType::pyramid:
+      return min_corner(kPyramid, corners);
+  }
+  throw std::invalid_argument("scaled_jacobian: unknown cell type");
+}
+
+double cell_volume(CellType type, std::span<const Vec3> p) {
+  const double g0 = 0.5 - 0.5 / std::sqrt(3.0);
+  const double g1 = 0.5 + 0.5 / std::sqrt(3.0);
+  switch (type) {
+    case CellType::hexahedron: {
+      double v = 0;
+      for (const double r : {g0, g1})
+        for (const double s : {g0, g1})
+          for (const double t : {g0, g1}) v += hex_det(p, r, s, t);
+      return v / 8.0;
+    }
+    case CellType::wedge: {
+      double v = 0;  // degree-2 triangle rule (edge midpoints) x 2-point Gauss
+      for (const auto& [r, s] : std::array<std::array<double, 2>, 3>{{{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}}})
+        for (const double t : {g0, g1}) v += wedge_det(p, r, s, t);
+      return v / 12.0;
+    }
+    case CellType::tetra:
+      return det(minus(p[1], p[0]), minus(p[2], p[0]), minus(p[3], p[0])) / 6.0;
+    case CellType::pyramid: {  // two tets over the base diagonal 0-2 (exact for a planar base)
+      const Vec3 apex = minus(p[4], p[0]);
+      return (det(minus(p[1], p[0]), minus(p[2], p[0]), apex) + det(minus(p[2], p[0]), minus(p[3], p[0]), apex)) / 6.0;
+    }
+  }
+  throw std::invalid_argument("cell_volume: unknown cell type");
+}
+
+}  // namespace basinmesh

@@ -1,0 +1,46 @@
+// assemblers.columns: the stacked grids become hexahedra (and wedges where a fault cuts a quad diagonally).
+#include "column_assembly.hpp"
+
+#include <basinmesh/plugin.hpp>
+
+namespace basinmesh::assembly {
+
+class ColumnAssembler final : public Stage {
+ public:
+  static StageDescriptor describe() {
+    return StageDescriptor("assemblers.columns", "Hexahedra between consecutive horizons, column by column")
+        .describe(
+            "Cell (i,j,k) joins quad (i,j) of horizon k to quad (i,j) of horizon k+1: a hexahedron, or two "
+            "wedges where a fault cuts the quad along its diagonal. At each corner the cell takes the node copy "
+            "of its own side of the faults. On a fault pillar the two sides' lips interleave (the throw): a cell "
+            "whose vertical edge holds the other side's points is cut from its centre into pyramids (on its "
+            "quad faces, and on the fault between consecutive pillar points, the same quads the other side "
+            "makes) and tetrahedra (on the faces shared with its neighbours, cut by the same fan on both sides), "
+            "so the mesh is conforming across faults. Copies that coincide (no throw) are one point. Cell arrays: "
+            "layer (0 = between the first two horizons), block (the fault block); cell_type "
+            "(VTK) is added by the VTU writer. Tagged faces: every horizon, every fault (both sides), the box "
+            "sides south, east, north, "
+            "west. Every cell is checked (positive scaled Jacobian at every corner) and the stage refuses, "
+            "writing nothing, a stack whose fault walls differ between horizons, a layer without thickness, or "
+            "an inverted cell.")
+        .input<GridStack>("grids", "grids mapped to 3D, the same fault walls on every horizon")
+        .output<VolumeMesh>("mesh", "the hex-dominant volume mesh");
+  }
+
+  void run(RunContext& ctx) override {
+    AssemblyReport report;
+    auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), report);
+    const double cells = static_cast<double>(mesh.cell_count());
+    ctx.info(std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
+             std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +
+             std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) + " % hexahedra; " +
+             std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault), volume " +
+             std::to_string(report.volume) + ", min scaled Jacobian " + std::to_string(report.min_scaled_jacobian) +
+             ", " + std::to_string(report.fault_faces) + " fault faces");
+    ctx.out("mesh", std::move(mesh));
+  }
+};
+
+}  // namespace basinmesh::assembly
+
+BASINMESH_PLUGIN(assemblers_columns, "1.0", basinmesh::assembly::ColumnAssembler)

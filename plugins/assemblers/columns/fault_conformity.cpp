@@ -1,0 +1,181 @@
+#include "fault_conformity.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace basinmesh::assembly {
+namespace {
+
+class Emitter {
+ public:
+  explicit Emitter(VolumeMesh& mesh) : mesh_(mesh) {}
+
+  void cell(CellType type, std::initializer_list<std::int64_t> nodes, const ColumnCell& from) {
+    mesh_.add_cell(type, nodes);
+    layer_.values.push_back(from.layer);
+    block_.values.push_back(from.block);
+    switch (type) {
+      case CellType::hexahedron:
+        ++report.hexahedra;
+        break;
+      case CellType::wedge:
+        ++report.wedges;
+        break;
+      case CellType::pyramid:
+        ++report.pyramids;
+        break;
+      case CellType::tetra:
+        ++report.tetrahedra;
+        break;
+    }
+  }
+  void face(std::initializer_list<std::int64_t> nodes, std::int32_t tag) {
+    if (tag < 0) return;
+    mesh_.face_connectivity.insert(mesh_.face_connectivity.end(), nodes);
+    mesh_.face_offsets.push_back(static_cast<std::int64_t>(mesh_.face_connectivity.size()));
+    mesh_.face_tag.push_back(tag);
+  }
+  [[nodiscard]] double z(std::int64_t id) const { return mesh_.points[static_cast<std::size_t>(id) * 3 + 2]; }
+  std::int64_t centre(const ColumnCell& c) {
+    Vec3 p{0, 0, 0};
+    for (int k = 0; k < c.corners; ++k)
+      for (const std::int64_t id : {c.up[k], c.down[k]})
+        for (int d = 0; d < 3; ++d) p[d] += mesh_.points[static_cast<std::size_t>(id) * 3 + d] / (2.0 * c.corners);
+    const auto id = static_cast<std::int64_t>(mesh_.point_count());
+    mesh_.add_point(p);
+    return id;
+  }
+  void finish() {
+    mesh_.cell_data.push_back(std::move(layer_));
+    mesh_.cell_data.push_back(std::move(block_));
+  }
+
+  ConformityReport report;
+
+ private:
+  VolumeMesh& mesh_;
+  NamedArray layer_{"layer", 1, {}}, block_{"block", 1, {}};
+};
+
+}  // namespace
+
+ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
+                            const std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars,
+                            std::size_t horizons, VolumeMesh& mesh) {
+  (void)horizons;
+  Emitter out(mesh);
+  // Every pillar's points from the top down.
+  std::unordered_map<std::size_t, std::vector<std::int64_t>> sorted;
+  for (const auto& [n, ids] : pillars) {
+    auto s = ids;
+    std::sort(s.begin(), s.end(),
+              [&](std::int64_t a, std::int64_t b) { return out.z(a) != out.z(b) ? out.z(a) > out.z(b) : a < b; });
+    sorted.emplace(n, std::move(s));
+  }
+  // The foreign points strictly between a cell's own top and bottom on its pillar, top first.
+  auto between = [&](std::size_t node, std::int64_t top, std::int64_t bottom) {
+    std::vector<std::int64_t> inside;
+    const auto it = sorted.find(node);
+    if (it == sorted.end()) return inside;
+    const auto& s = it->second;
+    const auto t = std::find(s.begin(), s.end(), top);
+    const auto b = std::find(s.begin(), s.end(), bottom);
+    if (t < b) inside.assign(t + 1, b);
+    return inside;
+  };
+
+  for (const ColumnCell& c : cells) {
+    const int m = c.corners;
+    std::array<std::vector<std::int64_t>, 4> hang;
+    bool split = false;
+    for (int k = 0; k < m; ++k) {
+      hang[k] = between(c.node[k], c.up[k], c.down[k]);
+      split = split || !hang[k].empty();
+    }
+    const std::int32_t below = c.layer + 1;
+    const std::int32_t above = c.layer == 0 ? 0 : -1;
+    const auto& u = c.up;
+    const auto& d = c.down;
+    if (!split) {
+      if (m == 4) {
+        out.cell(CellType::hexahedron, {d[0], d[1], d[2], d[3], u[0], u[1], u[2], u[3]}, c);
+        out.face({d[0], d[1], d[2], d[3]}, below);
+        out.face({u[0], u[1], u[2], u[3]}, above);
+      } else {
+        out.cell(CellType::wedge, {d[0], d[2], d[1], u[0], u[2], u[1]}, c);
+        out.face({d[0], d[1], d[2]}, below);
+        out.face({u[0], u[1], u[2]}, above);
+      }
+      for (int e = 0; e < m; ++e) {
+        const int f = (e + 1) % m;
+        out.face({d[e], d[f], u[f], u[e]}, c.side_tag[e]);
+        if (c.side_fault[e] >= 0) ++out.report.fault_faces;
+      }
+      continue;
+    }
+    // Cut from the centre: faces seen from inside become the bases.
+    ++out.report.split_cells;
+    const std::int64_t o = out.centre(c);
+    if (m == 4) {
+      out.cell(CellType::pyramid, {d[0], d[1], d[2], d[3], o}, c);
+      out.cell(CellType::pyramid, {u[0], u[3], u[2], u[1], o}, c);
+      out.face({d[0], d[1], d[2], d[3]}, below);
+      out.face({u[0], u[1], u[2], u[3]}, above);
+    } else {
+      out.cell(CellType::tetra, {d[0], d[1], d[2], o}, c);
+      out.cell(CellType::tetra, {u[0], u[2], u[1], o}, c);
+      out.face({d[0], d[1], d[2]}, below);
+      out.face({u[0], u[1], u[2]}, above);
+    }
+    for (int e = 0; e < m; ++e) {
+      const int f = (e + 1) % m;
+      const auto& ha = hang[e];  // on corner e's pillar, top first
+      const auto& hb = hang[f];
+      if (c.side_fault[e] >= 0) {  // the fault: quads between consecutive points of both pillars
+        std::vector<std::int64_t> a{d[e]}, b{d[f]};
+        a.insert(a.end(), ha.rbegin(), ha.rend());
+        b.insert(b.end(), hb.rbegin(), hb.rend());
+        a.push_back(u[e]);
+        b.push_back(u[f]);
+        if (a.size() != b.size())
+          throw std::invalid_argument(
+              "layer " + std::to_string(c.layer + 1) +
+              ": the lips of the other side of the fault cross this cell's fault face between two grid nodes "
+              "(the throw changes by more than a layer there); not supported yet");
+        for (std::size_t t = 0; t + 1 < a.size(); ++t) {
+          out.cell(CellType::pyramid, {a[t], a[t + 1], b[t + 1], b[t], o}, c);
+          out.face({a[t], b[t], b[t + 1], a[t + 1]}, c.side_tag[e]);
+          ++out.report.fault_faces;
+        }
+      } else if (ha.empty() && hb.empty()) {
+        out.cell(CellType::pyramid, {d[e], u[e], u[f], d[f], o}, c);
+        out.face({d[e], d[f], u[f], u[e]}, c.side_tag[e]);
+      } else if (!ha.empty() && !hb.empty()) {
+        throw std::invalid_argument("layer " + std::to_string(c.layer + 1) +
+                                    ": a cell face between two split grid nodes that is not on a fault (two faults "
+                                    "close together?); not supported yet");
+      } else {
+        // The outward polygon from the clean edge's bottom corner; a fan from it.
+        std::vector<std::int64_t> poly;
+        if (!ha.empty()) {
+          poly = {d[f], u[f], u[e]};
+          poly.insert(poly.end(), ha.begin(), ha.end());
+          poly.push_back(d[e]);
+        } else {
+          poly = {d[e], d[f]};
+          poly.insert(poly.end(), hb.rbegin(), hb.rend());
+          poly.push_back(u[f]);
+          poly.push_back(u[e]);
+        }
+        for (std::size_t q = 1; q + 1 < poly.size(); ++q) {
+          out.cell(CellType::tetra, {poly[0], poly[q + 1], poly[q], o}, c);
+          out.face({poly[0], poly[q], poly[q + 1]}, c.side_tag[e]);
+        }
+      }
+    }
+  }
+  out.finish();
+  return out.report;
+}
+
+}  // namespace basinmesh::assembly

@@ -1,0 +1,43 @@
+#pragma once
+// Conformity across faults. The two sides of a fault meet on its pillars (the
+// split nodes' vertical lines), each side with its own horizons' lips, offset
+// by the throw. On a pillar, every side's points sorted by height give one
+// sequence; a cell whose own vertical edge has foreign points strictly inside
+// it is cut from its centre: a pyramid on each intact quad face, and on each
+// face with foreign points either quads between consecutive pillar points
+// (a fault face: the same quads the other side makes) or a fan of triangles
+// from the corner opposite the foreign points (a face shared with a
+// neighbour, which cuts it the same way) with a tetrahedron each.
+#include <basinmesh/data/volume_mesh.hpp>
+
+#include <array>
+#include <unordered_map>
+
+namespace basinmesh::assembly {
+
+// A cell between two horizons over a quad or triangle of the grid, counter-clockwise in plan.
+struct ColumnCell {
+  std::int32_t layer = 0;
+  std::int32_t block = -1;
+  int corners = 4;
+  std::array<std::size_t, 4> node{};         // grid node of each corner
+  std::array<std::int64_t, 4> up{}, down{};  // point ids on the upper and the lower horizon
+  std::array<std::int16_t, 4> side_fault{};  // side e = corners e -> e+1: the fault it lies on, or -1
+  std::array<std::int32_t, 4> side_tag{};    // its face tag, or -1
+};
+
+struct ConformityReport {
+  std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
+  std::size_t split_cells = 0;
+  std::size_t fault_faces = 0;
+};
+
+// Appends every cell to the mesh (with cell arrays layer and block) and the
+// tagged faces (horizon k+1 below each cell, horizon 0 above layer 0, sides).
+// pillars: for each split grid node, every point id of its copies.
+// Throws std::invalid_argument where the lips of the two sides cross between pillars.
+ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
+                            const std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars,
+                            std::size_t horizons, VolumeMesh& mesh);
+
+}  // namespace basinmesh::assembly

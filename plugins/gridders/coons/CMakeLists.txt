@@ -1,0 +1,5 @@
+add_library(basinmesh_coons_core STATIC coons_grid.cpp)
+target_include_directories(basinmesh_coons_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(basinmesh_coons_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
+
+basinmesh_add_plugin(gridders_coons SOURCES coons_stage.cpp LIBRARIES basinmesh_coons_core)

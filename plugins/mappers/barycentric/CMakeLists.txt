@@ -1,0 +1,5 @@
+add_library(basinmesh_map_core STATIC triangle_locator.cpp barycentric_map.cpp)
+target_include_directories(basinmesh_map_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(basinmesh_map_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
+
+basinmesh_add_plugin(mappers_barycentric SOURCES barycentric_stage.cpp LIBRARIES basinmesh_map_core)

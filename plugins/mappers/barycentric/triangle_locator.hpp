@@ -1,0 +1,30 @@
+#pragma once
+// Point location in an unfolded horizon: a uniform bucket grid over the
+// triangles' uv boxes, about two triangles per bucket.
+#include <basinmesh/data/unfolded_model.hpp>
+
+#include <optional>
+
+namespace basinmesh::mapping {
+
+struct Location {
+  std::size_t triangle = 0;
+  std::array<double, 3> barycentric{};
+};
+
+class TriangleLocator {
+ public:
+  explicit TriangleLocator(const UnfoldedHorizon& horizon);
+  // The triangle holding p (the one it is deepest inside), or the nearest within
+  // `slack` (in barycentric units) when p sits on the border up to rounding.
+  [[nodiscard]] std::optional<Location> locate(const Vec2& p, double slack = 1e-9) const;
+  [[nodiscard]] std::array<double, 3> barycentric(std::size_t triangle, const Vec2& p) const;
+
+ private:
+  const UnfoldedHorizon& h_;
+  double x0_ = 0, y0_ = 0, cell_ = 1;
+  std::size_t nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> start_, items_;  // bucket b holds items_[start_[b] .. start_[b+1])
+};
+
+}  // namespace basinmesh::mapping

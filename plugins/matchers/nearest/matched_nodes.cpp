@@ -1,0 +1,493 @@
+#include "matched_nodes.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+namespace basinmesh::matching {
+namespace {
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+double dist(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+
+struct Crossing {
+  double s;  // position along the path: segment index + fraction
+  std::size_t a, b;
+  Vec2 point;
+};
+
+// Where segment pq crosses segment ab (parameters along pq and ab), if it does.
+bool intersect(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double& tp, double& ta) {
+  const Vec2 r{q[0] - p[0], q[1] - p[1]};
+  const Vec2 s{b[0] - a[0], b[1] - a[1]};
+  const double den = r[0] * s[1] - r[1] * s[0];
+  if (den == 0) return false;
+  const Vec2 w{a[0] - p[0], a[1] - p[1]};
+  tp = (w[0] * s[1] - w[1] * s[0]) / den;
+  ta = (w[0] * r[1] - w[1] * r[0]) / den;
+  return tp >= 0 && tp < 1 && ta >= 0 && ta <= 1;
+}
+
+class HorizonMatcher {
+ public:
+  HorizonMatcher(const GridStack& grids, HorizonGrid& grid, const MatchSettings& settings, MatchReport& report,
+                 std::string where)
+      : grids_(grids), g_(grid), settings_(settings), report_(report), where_(std::move(where)) {
+    const double rad = settings.max_angle * std::numbers::pi / 180.0;
+    cos_max_ = std::cos(rad);
+  }
+
+  // The chain of nodes the path's crossings move, in path order.
+  std::vector<std::size_t> match(const Polyline2& path, bool ends_inside) {
+    const auto& p = path.points;
+    std::vector<Crossing> crossings;
+    const std::uint32_t ni = grids_.ni;
+    const std::uint32_t nj = grids_.nj;
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+      const double x0 = std::min(p[k][0], p[k + 1][0]), x1 = std::max(p[k][0], p[k + 1][0]);
+      const double y0 = std::min(p[k][1], p[k + 1][1]), y1 = std::max(p[k][1], p[k + 1][1]);
+      for (std::uint32_t j = 0; j < nj; ++j)
+        for (std::uint32_t i = 0; i < ni; ++i) {
+          const std::size_t a = grids_.node(i, j);
+          for (const std::size_t b : {i + 1 < ni ? grids_.node(i + 1, j) : a, j + 1 < nj ? grids_.node(i, j + 1) : a}) {
+            if (b == a) continue;
+            const Vec2& ua = g_.uv[a];
+            const Vec2& ub = g_.uv[b];
+            if (std::max(ua[0], ub[0]) < x0 || std::min(ua[0], ub[0]) > x1 || std::max(ua[1], ub[1]) < y0 ||
+                std::min(ua[1], ub[1]) > y1)
+              continue;
+            double tp = 0, ta = 0;
+            if (intersect(p[k], p[k + 1], ua, ub, tp, ta))
+              crossings.push_back({static_cast<double>(k) + tp,
+                                   a,
+                                   b,
+                                   {p[k][0] + tp * (p[k + 1][0] - p[k][0]), p[k][1] + tp * (p[k + 1][1] - p[k][1])}});
+          }
+        }
+    }
+    std::stable_sort(crossings.begin(), crossings.end(),
+                     [](const Crossing& a, const Crossing& b) { return a.s < b.s; });
+    std::vector<std::size_t> chain;
+    auto append = [&](std::size_t n) {
+      if (chain.empty() || chain.back() != n) chain.push_back(n);
+    };
+    if (const auto n = onto_border(p.front())) append(*n);
+    for (const auto& c : crossings) {
+      const bool a_first = dist(g_.uv[c.a], c.point) <= dist(g_.uv[c.b], c.point);
+      const std::size_t first = a_first ? c.a : c.b;
+      const std::size_t second = a_first ? c.b : c.a;
+      if (!chain.empty() && (chain.back() == first || chain.back() == second) &&
+          dist(g_.uv[chain.back()], c.point) < 1e-12)
+        continue;  // the crossing is the node already there
+      if (try_move(first, c.point, border_edge(c.a, c.b)))
+        append(first);
+      else if (try_move(second, c.point, border_edge(c.a, c.b)))
+        append(second);
+      else if (!((g_.flags[c.a] & kFaultPath) && (g_.flags[c.b] & kFaultPath)))
+        ++report_.refused;  // (an edge whose ends are both on the path already is matched)
+    }
+    if (!ends_inside) {
+      if (const auto n = onto_border(p.back())) append(*n);
+    } else if (!chain.empty()) {  // the tip: the nearest free neighbour of the chain's end, if it can move
+      std::size_t best = SIZE_MAX;
+      double d = std::numeric_limits<double>::max();
+      for (const std::size_t n : neighbours(chain.back()))
+        if (!(g_.flags[n] & kFaultPath) && dist(g_.uv[n], p.back()) < d) {
+          d = dist(g_.uv[n], p.back());
+          best = n;
+        }
+      if (best != SIZE_MAX && d < dist(g_.uv[chain.back()], p.back()) && try_move(best, p.back(), false)) append(best);
+    }
+    return chain;
+  }
+
+  // Puts a chain matched on another horizon onto this horizon's path, each
+  // node at the same fraction of the path's length as on the reference.
+  void place(const std::vector<std::size_t>& chain, const std::vector<double>& fraction, const Polyline2& path) {
+    const auto& p = path.points;
+    std::vector<double> s(p.size(), 0.0);
+    for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + dist(p[k - 1], p[k]);
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const double target = fraction[k] * s.back();
+      const auto it = std::lower_bound(s.begin(), s.end(), target);
+      const std::size_t m = std::clamp<std::size_t>(static_cast<std::size_t>(it - s.begin()), 1, p.size() - 1);
+      const double span = s[m] - s[m - 1];
+      const double f = span > 0 ? std::clamp((target - s[m - 1]) / span, 0.0, 1.0) : 0.0;
+      g_.uv[chain[k]] = {p[m - 1][0] + f * (p[m][0] - p[m - 1][0]), p[m - 1][1] + f * (p[m][1] - p[m - 1][1])};
+      g_.flags[chain[k]] |= kFaultPath;
+      ++report_.moved;
+    }
+  }
+
+  // The fraction of the path's length at which each chain node lies.
+  static std::vector<double> fractions(const std::vector<std::size_t>& chain, const HorizonGrid& g,
+                                       const Polyline2& path) {
+    const auto& p = path.points;
+    std::vector<double> s(p.size(), 0.0);
+    for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + dist(p[k - 1], p[k]);
+    std::vector<double> out;
+    for (const std::size_t n : chain) {
+      const Vec2& q = g.uv[n];
+      double best = std::numeric_limits<double>::max(), at = 0;
+      for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+        const Vec2 d{p[k + 1][0] - p[k][0], p[k + 1][1] - p[k][1]};
+        const double len2 = d[0] * d[0] + d[1] * d[1];
+        const double t =
+            len2 > 0 ? std::clamp(((q[0] - p[k][0]) * d[0] + (q[1] - p[k][1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
+        if (const double e = dist(q, {p[k][0] + t * d[0], p[k][1] + t * d[1]}); e < best) {
+          best = e;
+          at = s[k] + t * (s[k + 1] - s[k]);
+        }
+      }
+      out.push_back(s.back() > 0 ? at / s.back() : 0.0);
+    }
+    return out;
+  }
+
+  void wall(const std::vector<std::size_t>& chain, std::int16_t fault, const std::string& fault_name) {
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+      const std::size_t a = std::min(chain[k], chain[k + 1]);
+      const std::size_t b = std::max(chain[k], chain[k + 1]);
+      const std::uint32_t ia = a % grids_.ni, ja = static_cast<std::uint32_t>(a / grids_.ni);
+      const std::uint32_t ib = b % grids_.ni, jb = static_cast<std::uint32_t>(b / grids_.ni);
+      if (jb == ja && ib == ia + 1)
+        g_.edge_fault[a][kEast] = fault;
+      else if (ib == ia && jb == ja + 1)
+        g_.edge_fault[a][kNorth] = fault;
+      else if (jb == ja + 1 && ib == ia + 1) {
+        g_.edge_fault[a][kDiagonal] = fault;
+        ++report_.diagonals;
+      } else if (jb == ja + 1 && ib + 1 == ia) {
+        g_.edge_fault[grids_.node(ib, ja)][kAntiDiagonal] = fault;
+        ++report_.diagonals;
+      } else {
+        char buffer[200];
+        std::snprintf(buffer, sizeof buffer,
+                      ": fault %s leaves a gap between matched nodes (%u,%u) and (%u,%u) near uv (%.6g, %.6g): "
+                      "a crossing could not move either end; refine the grid (cells) or raise max_angle",
+                      fault_name.c_str(), ia, ja, ib, jb, g_.uv[a][0], g_.uv[a][1]);
+        throw std::invalid_argument(where_ + buffer);
+      }
+    }
+    report_.chain_nodes += chain.size();
+  }
+
+ private:
+  [[nodiscard]] bool border_edge(std::size_t a, std::size_t b) const {
+    return (g_.flags[a] & kBorder) && (g_.flags[b] & kBorder);
+  }
+
+  [[nodiscard]] std::vector<std::size_t> neighbours(std::size_t n) const {
+    const auto i = static_cast<std::int64_t>(n % grids_.ni), j = static_cast<std::int64_t>(n / grids_.ni);
+    std::vector<std::size_t> out;
+    for (std::int64_t dj = -1; dj <= 1; ++dj)
+      for (std::int64_t di = -1; di <= 1; ++di) {
+        if ((di == 0 && dj == 0) || i + di < 0 || j + dj < 0 || i + di >= grids_.ni || j + dj >= grids_.nj) continue;
+        out.push_back(grids_.node(static_cast<std::uint32_t>(i + di), static_cast<std::uint32_t>(j + dj)));
+      }
+    return out;
+  }
+
+  // Moves the nearer non-corner end of the border edge under p onto p.
+  std::optional<std::size_t> onto_border(const Vec2& p) {
+    std::size_t best_a = 0, best_b = 0;
+    double best = std::numeric_limits<double>::max();
+    const std::uint32_t ni = grids_.ni, nj = grids_.nj;
+    auto consider = [&](std::size_t a, std::size_t b) {
+      const Vec2& ua = g_.uv[a];
+      const Vec2& ub = g_.uv[b];
+      const Vec2 d{ub[0] - ua[0], ub[1] - ua[1]};
+      const double len2 = d[0] * d[0] + d[1] * d[1];
+      const double t = len2 > 0 ? std::clamp(((p[0] - ua[0]) * d[0] + (p[1] - ua[1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
+      if (const double e = dist(p, {ua[0] + t * d[0], ua[1] + t * d[1]}); e < best) {
+        best = e;
+        best_a = a;
+        best_b = b;
+      }
+    };
+    for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+      consider(grids_.node(i, 0), grids_.node(i + 1, 0));
+      consider(grids_.node(i, nj - 1), grids_.node(i + 1, nj - 1));
+    }
+    for (std::uint32_t j = 0; j + 1 < nj; ++j) {
+      consider(grids_.node(0, j), grids_.node(0, j + 1));
+      consider(grids_.node(ni - 1, j), grids_.node(ni - 1, j + 1));
+    }
+    const bool a_first = dist(g_.uv[best_a], p) <= dist(g_.uv[best_b], p);
+    for (const std::size_t n : {a_first ? best_a : best_b, a_first ? best_b : best_a})
+      if (try_move(n, p, true)) return n;
+    ++report_.refused;
+    return std::nullopt;
+  }
+
+  static Vec2 nearest_on(const Polyline2& path, const Vec2& q) {
+    Vec2 best = path.points.front();
+    double bd = std::numeric_limits<double>::max();
+    for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
+      const Vec2& a = path.points[k];
+      const Vec2& b = path.points[k + 1];
+      const Vec2 d{b[0] - a[0], b[1] - a[1]};
+      const double len2 = d[0] * d[0] + d[1] * d[1];
+      const double t = len2 > 0 ? std::clamp(((q[0] - a[0]) * d[0] + (q[1] - a[1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
+      const Vec2 x{a[0] + t * d[0], a[1] + t * d[1]};
+      if (const double e = dist(x, q); e < bd) {
+        bd = e;
+        best = x;
+      }
+    }
+    return best;
+  }
+
+  // Moves node n to p if that keeps every quad around it convex with its angles inside the threshold.
+  bool try_move(std::size_t n, const Vec2& p, bool along_border) {
+    if (g_.flags[n] & (kCorner | kFaultPath)) return false;
+    if ((g_.flags[n] & kBorder) && !along_border) return false;
+    const Vec2 old = g_.uv[n];
+    g_.uv[n] = p;
+    if (!quads_valid(n)) {
+      g_.uv[n] = old;
+      return false;
+    }
+    g_.flags[n] |= kFaultPath;
+    ++report_.moved;
+    return true;
+  }
+
+  [[nodiscard]] bool quads_valid(std::size_t n) const {
+    const auto i = static_cast<std::int64_t>(n % grids_.ni), j = static_cast<std::int64_t>(n / grids_.ni);
+    for (std::int64_t qj = j - 1; qj <= j; ++qj)
+      for (std::int64_t qi = i - 1; qi <= i; ++qi) {
+        if (qi < 0 || qj < 0 || qi + 1 >= grids_.ni || qj + 1 >= grids_.nj) continue;
+        const auto ui = static_cast<std::uint32_t>(qi), uj = static_cast<std::uint32_t>(qj);
+        const std::array<const Vec2*, 4> c{&g_.uv[grids_.node(ui, uj)], &g_.uv[grids_.node(ui + 1, uj)],
+                                           &g_.uv[grids_.node(ui + 1, uj + 1)], &g_.uv[grids_.node(ui, uj + 1)]};
+        for (int k = 0; k < 4; ++k) {
+          const Vec2& o = *c[k];
+          const Vec2& a = *c[(k + 1) % 4];
+          const Vec2& b = *c[(k + 3) % 4];
+          if (!(cross(o, a, b) > 0)) return false;
+          const double la = dist(o, a), lb = dist(o, b);
+          const double cosine = ((a[0] - o[0]) * (b[0] - o[0]) + (a[1] - o[1]) * (b[1] - o[1])) / (la * lb);
+          if (cosine < cos_max_ || cosine > -cos_max_) return false;  // past max_angle, or under 180 - max_angle
+        }
+      }
+    return true;
+  }
+
+  const GridStack& grids_;
+  HorizonGrid& g_;
+  const MatchSettings& settings_;
+  MatchReport& report_;
+  std::string where_;
+  double cos_max_ = -1;
+};
+
+}  // namespace
+
+namespace {
+
+// The path oriented like the reference path (same end first).
+Polyline2 oriented_like(const Polyline2& path, const Polyline2& reference) {
+  const auto& p = path.points;
+  const auto& r = reference.points;
+  if (dist(p.front(), r.back()) + dist(p.back(), r.front()) < dist(p.front(), r.front()) + dist(p.back(), r.back())) {
+    Polyline2 out = path;
+    std::reverse(out.points.begin(), out.points.end());
+    return out;
+  }
+  return path;
+}
+
+// The grid follows its moved nodes: border nodes re-spaced between the fixed
+// ones along each side, interior nodes by the discrete harmonic extension
+// (5-point Laplacian) of the fixed nodes' displacement.
+void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where) {
+  const std::uint32_t ni = grids.ni, nj = grids.nj;
+  // The border counter-clockwise from SW.
+  std::vector<std::size_t> loop;
+  for (std::uint32_t i = 0; i + 1 < ni; ++i) loop.push_back(grids.node(i, 0));
+  for (std::uint32_t j = 0; j + 1 < nj; ++j) loop.push_back(grids.node(ni - 1, j));
+  for (std::uint32_t i = ni - 1; i > 0; --i) loop.push_back(grids.node(i, nj - 1));
+  for (std::uint32_t j = nj - 1; j > 0; --j) loop.push_back(grids.node(0, j));
+  std::vector<std::size_t> anchors;
+  for (std::size_t k = 0; k < loop.size(); ++k)
+    if (g.flags[loop[k]] & (kCorner | kFaultPath)) anchors.push_back(k);
+  for (std::size_t a = 0; a < anchors.size(); ++a) {
+    const std::size_t from = anchors[a];
+    const std::size_t to = a + 1 < anchors.size() ? anchors[a + 1] : anchors[0] + loop.size();
+    std::vector<double> s{0.0};  // arc length of the Coons nodes from `from`
+    for (std::size_t k = from + 1; k <= to; ++k)
+      s.push_back(s.back() + dist(coons.uv[loop[(k - 1) % loop.size()]], coons.uv[loop[k % loop.size()]]));
+    // The moved ends, as arc lengths along the same Coons side.
+    auto along = [&](const Vec2& p) {
+      double best = std::numeric_limits<double>::max(), at = 0;
+      for (std::size_t k = from; k < to; ++k) {
+        const Vec2& a0 = coons.uv[loop[k % loop.size()]];
+        const Vec2& b0 = coons.uv[loop[(k + 1) % loop.size()]];
+        const Vec2 d{b0[0] - a0[0], b0[1] - a0[1]};
+        const double len2 = d[0] * d[0] + d[1] * d[1];
+        const double t = len2 > 0 ? std::clamp(((p[0] - a0[0]) * d[0] + (p[1] - a0[1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
+        if (const double e = dist(p, {a0[0] + t * d[0], a0[1] + t * d[1]}); e < best) {
+          best = e;
+          at = s[k - from] + t * (s[k - from + 1] - s[k - from]);
+        }
+      }
+      return at;
+    };
+    const double s0 = along(g.uv[loop[from]]);
+    const double s1 = along(g.uv[loop[to % loop.size()]]);
+    for (std::size_t k = from + 1; k < to; ++k) {
+      const double target = s0 + (s[k - from] / s.back()) * (s1 - s0);
+      std::size_t m = 1;
+      while (m + 1 < s.size() && s[m] < target) ++m;
+      const Vec2& a0 = coons.uv[loop[(from + m - 1) % loop.size()]];
+      const Vec2& b0 = coons.uv[loop[(from + m) % loop.size()]];
+      const double span = s[m] - s[m - 1];
+      const double f = span > 0 ? std::clamp((target - s[m - 1]) / span, 0.0, 1.0) : 0.0;
+      g.uv[loop[k % loop.size()]] = {a0[0] + f * (b0[0] - a0[0]), a0[1] + f * (b0[1] - a0[1])};
+    }
+  }
+  // Interior: Laplace of the displacement, fixed on the border and the fault chains.
+  const std::size_t n = grids.nodes_per_horizon();
+  std::vector<std::int64_t> unknown(n, -1);
+  std::int64_t count = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!(g.flags[v] & (kBorder | kFaultPath))) unknown[v] = count++;
+  if (count > 0) {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 2);
+    for (std::uint32_t j = 1; j + 1 < nj; ++j)
+      for (std::uint32_t i = 1; i + 1 < ni; ++i) {
+        const std::size_t v = grids.node(i, j);
+        if (unknown[v] < 0) continue;
+        entries.emplace_back(unknown[v], unknown[v], 4.0);
+        for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni}) {
+          if (unknown[w] >= 0)
+            entries.emplace_back(unknown[v], unknown[w], -1.0);
+          else
+            for (int d = 0; d < 2; ++d) rhs(unknown[v], d) += g.uv[w][d] - coons.uv[w][d];
+        }
+      }
+    Eigen::SparseMatrix<double> a(count, count);
+    a.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+    if (solver.info() != Eigen::Success) throw std::runtime_error(where + ": the grid-follow system is singular");
+    const Eigen::MatrixXd x = solver.solve(rhs);
+    for (std::size_t v = 0; v < n; ++v)
+      if (unknown[v] >= 0) g.uv[v] = {coons.uv[v][0] + x(unknown[v], 0), coons.uv[v][1] + x(unknown[v], 1)};
+  }
+  for (std::uint32_t j = 0; j + 1 < nj; ++j)
+    for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+      const std::array<const Vec2*, 4> c{&g.uv[grids.node(i, j)], &g.uv[grids.node(i + 1, j)],
+                                         &g.uv[grids.node(i + 1, j + 1)], &g.uv[grids.node(i, j + 1)]};
+      for (int k = 0; k < 4; ++k)
+        if (!(cross(*c[k], *c[(k + 1) % 4], *c[(k + 3) % 4]) > 0)) {
+          char buffer[200];
+          std::snprintf(buffer, sizeof buffer,
+                        ": following the shared fault chains folds quad (%u,%u) near uv (%.6g, %.6g); use more cells "
+                        "or placement: per_horizon",
+                        i, j, (*c[0])[0], (*c[0])[1]);
+          throw std::invalid_argument(where + buffer);
+        }
+    }
+}
+
+}  // namespace
+
+GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report) {
+  GridStack out = grids;
+  const auto& unfolded = *grids.unfolded;
+  const auto& model = *grids.model;
+  const std::size_t nh = out.horizons.size();
+  auto where = [&](std::size_t h) { return "horizon " + model.horizons[h].name; };
+  auto name = [&](std::int32_t f) { return model.faults.at(static_cast<std::size_t>(f)).name; };
+  if (!settings.shared) {
+    for (std::size_t h = 0; h < nh; ++h) {
+      HorizonMatcher matcher(out, out.horizons[h], settings, report, where(h));
+      for (const auto& path : unfolded.horizons[h].fault_paths) {
+        const auto chain = matcher.match(path.path, path.ends_inside);
+        if (chain.size() < 2)
+          throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
+                                      " moved fewer than two grid nodes: refine the grid (cells)");
+        matcher.wall(chain, static_cast<std::int16_t>(path.fault), name(path.fault));
+      }
+    }
+    return out;
+  }
+  // Shared: each fault matched once, on the horizon it cuts nearest the middle of the stack.
+  std::map<std::int32_t, std::size_t> reference;
+  for (std::size_t h = 0; h < nh; ++h)
+    for (const auto& path : unfolded.horizons[h].fault_paths) {
+      auto [it, fresh] = reference.emplace(path.fault, h);
+      const auto middle = static_cast<double>(nh - 1) / 2;
+      if (!fresh && std::abs(static_cast<double>(h) - middle) < std::abs(static_cast<double>(it->second) - middle))
+        it->second = h;
+    }
+  struct Chain {
+    std::vector<std::size_t> nodes;
+    std::vector<double> fraction;
+    Polyline2 path;  // the reference horizon's trace
+  };
+  std::map<std::int32_t, Chain> chains;
+  std::vector<HorizonGrid> scratch(nh);
+  for (const auto& [f, h] : reference) {
+    if (scratch[h].uv.empty()) scratch[h] = grids.horizons[h];
+    HorizonMatcher matcher(out, scratch[h], settings, report, where(h));
+    for (const auto& path : unfolded.horizons[h].fault_paths) {
+      if (path.fault != f) continue;
+      Chain c;
+      c.nodes = matcher.match(path.path, path.ends_inside);
+      if (c.nodes.size() < 2)
+        throw std::invalid_argument(where(h) + ": fault " + name(f) +
+                                    " moved fewer than two grid nodes: refine the grid (cells)");
+      c.fraction = HorizonMatcher::fractions(c.nodes, scratch[h], path.path);
+      c.path = path.path;
+      chains[f] = std::move(c);
+    }
+  }
+  // A fault ending inside the model must end at the same grid node on every horizon.
+  for (std::size_t h = 0; h < nh; ++h)
+    for (const auto& path : unfolded.horizons[h].fault_paths) {
+      if (!path.ends_inside) continue;
+      const Chain& c = chains.at(path.fault);
+      auto length = [](const Polyline2& l) {
+        double s = 0;
+        for (std::size_t k = 1; k < l.points.size(); ++k) s += dist(l.points[k - 1], l.points[k]);
+        return s;
+      };
+      const Vec2& a = grids.horizons[0].uv[grids.node(0, 0)];
+      const Vec2& b = grids.horizons[0].uv[grids.node(1, 1)];
+      const double cell = dist(a, b);
+      if (const double moved = std::abs(length(path.path) - length(c.path)); moved > cell) {
+        char buffer[240];
+        std::snprintf(buffer, sizeof buffer,
+                      ": fault %s ends inside the model %.4g m further than on horizon %s (more than a grid cell): "
+                      "placement shared cannot follow a tip that moves between horizons; not supported yet",
+                      name(path.fault).c_str(), moved, model.horizons[reference.at(path.fault)].name.c_str());
+        throw std::invalid_argument(where(h) + buffer);
+      }
+    }
+  report.moved = 0;
+  for (std::size_t h = 0; h < nh; ++h) {
+    HorizonGrid& g = out.horizons[h];
+    HorizonMatcher matcher(out, g, settings, report, where(h));
+    for (const auto& path : unfolded.horizons[h].fault_paths) {
+      const Chain& c = chains.at(path.fault);
+      matcher.place(c.nodes, c.fraction, oriented_like(path.path, c.path));
+      matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+    }
+    follow_moved_nodes(out, grids.horizons[h], g, where(h));
+  }
+  return out;
+}
+
+}  // namespace basinmesh::matching

@@ -1,0 +1,27 @@
+#pragma once
+// matchers.nearest: the matched-node method (Ran et al. 2012; EP 2 275 994).
+// For each grid edge a fault path crosses, in order along the path, the end
+// nearer the crossing moves onto it, unless that end has moved already, is a
+// corner, would leave the border, or would leave a quad non-convex or with an
+// angle past max_angle; then the other end moves. The moved nodes form a
+// chain of grid edges and quad diagonals: the fault's walls in the grid.
+#include <basinmesh/data/grid_stack.hpp>
+
+namespace basinmesh::matching {
+
+struct MatchSettings {
+  bool shared = true;        // one chain per fault, the same (i,j) on every horizon
+  double max_angle = 160.0;  // degrees: no quad angle may pass it (nor fall below 180 - it)
+};
+
+struct MatchReport {
+  std::size_t moved = 0;    // node moves, summed over horizons
+  std::size_t refused = 0;  // crossings where neither end could move
+  std::size_t chain_nodes = 0;
+  std::size_t diagonals = 0;  // quads a fault cuts along a diagonal
+};
+
+// Throws std::invalid_argument when a fault's chain has a gap, naming where.
+GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report);
+
+}  // namespace basinmesh::matching

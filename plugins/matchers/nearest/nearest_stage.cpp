@@ -1,0 +1,45 @@
+// matchers.nearest: grid nodes moved onto the fault paths (the matched-node method).
+#include "matched_nodes.hpp"
+
+#include <basinmesh/plugin.hpp>
+
+namespace basinmesh::matching {
+
+class NearestMatcher final : public Stage {
+ public:
+  static StageDescriptor describe() {
+    return StageDescriptor("matchers.nearest", "Grid nodes moved onto the fault paths (matched-node method)")
+        .describe(
+            "For each grid edge a fault path crosses, in order along the path, the end nearer the crossing "
+            "moves onto it, unless it has moved already, is a corner, would leave the border, or would leave "
+            "one of its quads non-convex or with an angle past max_angle; then the other end moves, and if "
+            "neither can the crossing is refused (counted). A path's ends on the border move the nearer border "
+            "node along the border; a fault ending inside moves the node next to its tip. The moved nodes form "
+            "a chain of grid edges and quad diagonals, the fault's walls: mappers split the nodes on them, "
+            "assemblers cut the quads along the diagonals. placement: shared computes each fault's chain once "
+            "(on the first horizon it cuts) and moves the same (i,j) nodes onto every horizon's trace, so the "
+            "stack stays column-conforming; per_horizon matches each horizon on its own (the paper).")
+        .input<GridStack>("grids", "grids in the unfolded plane")
+        .output<GridStack>("grids", "the same grids, fault paths matched by grid nodes")
+        .param<std::string>("placement", "shared", "one chain per fault for the whole stack, or one per horizon")
+        .choices({"shared", "per_horizon"})
+        .param<double>("max_angle", 160.0, "largest quad angle a move may make (the smallest is 180 minus it)")
+        .range(100, 179)
+        .unit("deg");
+  }
+
+  void run(RunContext& ctx) override {
+    MatchSettings settings;
+    settings.shared = ctx.params().string("placement") == "shared";
+    settings.max_angle = ctx.params().real("max_angle");
+    MatchReport report;
+    auto grids = match_fault_paths(*ctx.in<GridStack>("grids"), settings, report);
+    ctx.info(std::to_string(report.moved) + " nodes moved onto fault paths, " + std::to_string(report.refused) +
+             " crossings refused, " + std::to_string(report.diagonals) + " quads cut along a diagonal, 0 refined");
+    ctx.out("grids", std::move(grids));
+  }
+};
+
+}  // namespace basinmesh::matching
+
+BASINMESH_PLUGIN(matchers_nearest, "1.0", basinmesh::matching::NearestMatcher)

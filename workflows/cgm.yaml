@@ -1,0 +1,14 @@
+# The constrained-grid mesher (seed 000, Ran et al. 2012), behind `basinmesh mesh IN OUT`:
+# horizons unfolded with their faults sewn, one Coons grid per horizon with the same ni x nj,
+# grid nodes matched onto the fault paths, mapped back to 3D, stacked into hexahedra.
+#   basinmesh mesh ../shared/data/ringmesh/modelA2.ml out/modelA2.vtu --set grid.cells=[200,150]
+basinmesh: 1
+name: cgm
+stages:
+  read:     { type: readers.gocad,        params: { path: model.ml } }
+  unfold:   { type: unfolders.harmonic,   in: { model: read.model } }
+  grid:     { type: gridders.coons,       in: { model: unfold.model }, params: { cells: [100, 100] } }
+  match:    { type: matchers.nearest,     in: { grids: grid.grids } }
+  map:      { type: mappers.barycentric,  in: { grids: match.grids } }
+  assemble: { type: assemblers.columns,   in: { grids: map.grids } }
+  write:    { type: writers.vtu,          in: { mesh: assemble.mesh }, params: { path: mesh.vtu } }
