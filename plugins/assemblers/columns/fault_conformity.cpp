@@ -1,5 +1,7 @@
 #include "fault_conformity.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -34,6 +36,37 @@ class Emitter {
     mesh_.face_connectivity.insert(mesh_.face_connectivity.end(), nodes);
     mesh_.face_offsets.push_back(static_cast<std::int64_t>(mesh_.face_connectivity.size()));
     mesh_.face_tag.push_back(tag);
+  }
+  // A wedge between triangles t and s (t[k] joined to s[k]), ordered so that its volume is positive.
+  void wedge(const std::array<std::int64_t, 3>& t, const std::array<std::int64_t, 3>& s, const ColumnCell& from) {
+    std::array<Vec3, 6> p{};
+    const std::array<std::int64_t, 6> ids{t[0], t[1], t[2], s[0], s[1], s[2]};
+    for (int k = 0; k < 6; ++k)
+      for (int d = 0; d < 3; ++d) p[k][d] = mesh_.points[static_cast<std::size_t>(ids[k]) * 3 + d];
+    if (cell_volume(CellType::wedge, p) > 0)
+      cell(CellType::wedge, {t[0], t[1], t[2], s[0], s[1], s[2]}, from);
+    else
+      cell(CellType::wedge, {t[0], t[2], t[1], s[0], s[2], s[1]}, from);
+  }
+  // A pyramid over quad q (either orientation) with apex o, ordered so that its volume is positive.
+  void pyramid(const std::array<std::int64_t, 4>& q, std::int64_t o, const ColumnCell& from) {
+    std::array<Vec3, 5> p{};
+    const std::array<std::int64_t, 5> ids{q[0], q[1], q[2], q[3], o};
+    for (int k = 0; k < 5; ++k)
+      for (int d = 0; d < 3; ++d) p[k][d] = mesh_.points[static_cast<std::size_t>(ids[k]) * 3 + d];
+    if (cell_volume(CellType::pyramid, p) > 0)
+      cell(CellType::pyramid, {q[0], q[1], q[2], q[3], o}, from);
+    else
+      cell(CellType::pyramid, {q[0], q[3], q[2], q[1], o}, from);
+  }
+  void tetra(const std::array<std::int64_t, 4>& t, const ColumnCell& from) {
+    std::array<Vec3, 4> p{};
+    for (int k = 0; k < 4; ++k)
+      for (int d = 0; d < 3; ++d) p[k][d] = mesh_.points[static_cast<std::size_t>(t[k]) * 3 + d];
+    if (cell_volume(CellType::tetra, p) > 0)
+      cell(CellType::tetra, {t[0], t[1], t[2], t[3]}, from);
+    else
+      cell(CellType::tetra, {t[0], t[2], t[1], t[3]}, from);
   }
   [[nodiscard]] double z(std::int64_t id) const { return mesh_.points[static_cast<std::size_t>(id) * 3 + 2]; }
   std::int64_t centre(const ColumnCell& c) {
@@ -113,8 +146,62 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       }
       continue;
     }
-    // Cut from the centre: faces seen from inside become the bases.
     ++out.report.split_cells;
+    // A hexahedron on one fault whose only foreign points lie on that fault face's two pillars
+    // (the usual case): the fault face's sub-quads extruded across the cell, p + 2 wedges.
+    int wall = -1, walls = 0;
+    for (int e = 0; e < m; ++e)
+      if (c.side_fault[e] >= 0) {
+        wall = e;
+        ++walls;
+      }
+    // One fault side whose two pillars carry the same number of foreign points, and no
+    // foreign point elsewhere (the usual case): the fault face's sub-quads are extruded across
+    // the cell, between its two end faces, each fanned from its inner bottom corner as its
+    // neighbour fans it. A hexahedron gives wedges; a wedge (its third corner on both end
+    // faces) gives pyramids and one tetrahedron.
+    const int a = wall, b = (wall + 1) % m;
+    const int dd = (wall + m - 1) % m, cc = (wall + 2) % m;  // the inner corners (one for a triangle)
+    bool clean = walls == 1 && hang[a].size() == hang[b].size();
+    for (int k = 0; k < m; ++k)
+      if (k != a && k != b && !hang[k].empty()) clean = false;
+    if (clean) {
+      auto fan = [&](int pillar, int inner) {
+        std::vector<std::int64_t> chain{d[pillar]};
+        chain.insert(chain.end(), hang[pillar].rbegin(), hang[pillar].rend());
+        chain.push_back(u[pillar]);
+        chain.push_back(u[inner]);
+        std::vector<std::array<std::int64_t, 3>> triangles;
+        for (std::size_t q = 0; q + 1 < chain.size(); ++q) triangles.push_back({d[inner], chain[q], chain[q + 1]});
+        return triangles;
+      };
+      const auto ta = fan(a, dd);
+      const auto tb = fan(b, cc);
+      for (std::size_t q = 0; q < ta.size(); ++q) {
+        if (m == 4)
+          out.wedge(ta[q], tb[q], c);
+        else if (q + 1 < ta.size())
+          out.pyramid({ta[q][1], ta[q][2], tb[q][2], tb[q][1]}, d[cc], c);
+        else
+          out.tetra({d[cc], u[cc], u[a], u[b]}, c);
+        out.face({ta[q][0], ta[q][1], ta[q][2]}, c.side_tag[dd]);
+        out.face({tb[q][0], tb[q][1], tb[q][2]}, c.side_tag[b]);
+        if (q + 1 < ta.size()) {  // the fault sub-quad under this piece
+          out.face({ta[q][1], tb[q][1], tb[q][2], ta[q][2]}, c.side_tag[a]);
+          ++out.report.fault_faces;
+        }
+      }
+      if (m == 4) {
+        out.face({d[0], d[1], d[2], d[3]}, below);
+        out.face({u[0], u[1], u[2], u[3]}, above);
+        out.face({d[cc], d[dd], u[dd], u[cc]}, c.side_tag[cc]);
+      } else {
+        out.face({d[0], d[1], d[2]}, below);
+        out.face({u[0], u[1], u[2]}, above);
+      }
+      continue;
+    }
+    // Otherwise cut from the centre: faces seen from inside become the bases.
     const std::int64_t o = out.centre(c);
     if (m == 4) {
       out.cell(CellType::pyramid, {d[0], d[1], d[2], d[3], o}, c);
@@ -132,19 +219,19 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       const auto& ha = hang[e];  // on corner e's pillar, top first
       const auto& hb = hang[f];
       if (c.side_fault[e] >= 0) {  // the fault: quads between consecutive points of both pillars
-        std::vector<std::int64_t> a{d[e]}, b{d[f]};
-        a.insert(a.end(), ha.rbegin(), ha.rend());
-        b.insert(b.end(), hb.rbegin(), hb.rend());
-        a.push_back(u[e]);
-        b.push_back(u[f]);
-        if (a.size() != b.size())
+        std::vector<std::int64_t> pa{d[e]}, pb{d[f]};
+        pa.insert(pa.end(), ha.rbegin(), ha.rend());
+        pb.insert(pb.end(), hb.rbegin(), hb.rend());
+        pa.push_back(u[e]);
+        pb.push_back(u[f]);
+        if (pa.size() != pb.size())
           throw std::invalid_argument(
               "layer " + std::to_string(c.layer + 1) +
               ": the lips of the other side of the fault cross this cell's fault face between two grid nodes "
               "(the throw changes by more than a layer there); not supported yet");
-        for (std::size_t t = 0; t + 1 < a.size(); ++t) {
-          out.cell(CellType::pyramid, {a[t], a[t + 1], b[t + 1], b[t], o}, c);
-          out.face({a[t], b[t], b[t + 1], a[t + 1]}, c.side_tag[e]);
+        for (std::size_t t = 0; t + 1 < pa.size(); ++t) {
+          out.cell(CellType::pyramid, {pa[t], pa[t + 1], pb[t + 1], pb[t], o}, c);
+          out.face({pa[t], pb[t], pb[t + 1], pa[t + 1]}, c.side_tag[e]);
           ++out.report.fault_faces;
         }
       } else if (ha.empty() && hb.empty()) {
