@@ -139,13 +139,6 @@ class Command(unittest.TestCase):
         self.assertFalse((self.tmp / "cancel.name").exists())
         self.assertEqual([f.name for f in self.tmp.iterdir() if f.name.startswith(".")], [])
 
-    def test_mesh_is_not_available_yet(self):
-        if (SOURCE / "workflows/cgm.yaml").exists():
-            self.skipTest("the mesher exists")
-        r = run("mesh", "in.ml", "out.vtu")
-        self.assertEqual(r.returncode, 1)
-        self.assertIn("basinmesh mesh: not available yet", r.stderr)
-
     def test_convert_needs_a_reader(self):
         src = self.tmp / "notes.txt"
         src.write_text("hello\n")

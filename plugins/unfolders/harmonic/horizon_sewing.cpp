@@ -306,8 +306,8 @@ SewnHorizon sew_horizon(const Surface& surface, const std::string& where, const 
       path.ends_inside = true;
     } else {
       throw std::invalid_argument(where + ": fault " + fault_name(f) + " leaves " + std::to_string(list.size()) +
-                                  " lips on the horizon; supported are 2 (a fault across it) or 1 (a fault ending "
-                                  "inside it)");
+                                  " lips on the horizon (faults that meet?); supported are 2 (a fault across it) or 1 "
+                                  "(a fault ending inside it), others not supported yet");
     }
     const double spacing = 1.0 / static_cast<double>(std::max(p.edges.size(), q.edges.size()));
     pairings.push_back(zipper.zip(p, q, 0.05 * spacing));

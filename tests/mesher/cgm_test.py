@@ -1,0 +1,152 @@
+"""The constrained-grid mesher end to end, every mesh judged by the independent checker
+(mesh_checker.py: corner Jacobians, face matching, exact volumes) and read back by meshio."""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import mesh_checker  # noqa: E402
+
+BIN = os.environ["BASINMESH_BIN"]
+SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
+SHARED = Path(os.environ.get("BASINMESH_SHARED_DIR", SOURCE.parent / "shared"))
+RINGMESH = SHARED / "data" / "ringmesh"
+BOX_VOLUME = 7.7623e11  # the box of modelA1-A5 (issue 4)
+
+CHAIN = """
+  unfold:   {{ type: unfolders.harmonic,  in: {{ model: read.model }} }}
+  grid:     {{ type: gridders.coons,      in: {{ model: unfold.model }}, params: {{ cells: [{ci}, {cj}] }} }}
+  match:    {{ type: matchers.nearest,    in: {{ grids: grid.grids }} }}
+  map:      {{ type: mappers.barycentric, in: {{ grids: match.grids }} }}
+  assemble: {{ type: assemblers.columns,  in: {{ grids: map.grids }} }}
+  write:    {{ type: writers.vtu,         in: {{ mesh: assemble.mesh }}, params: {{ path: {out} }} }}
+"""
+
+
+def synthetic(out, faults, thicknesses, fold, cells=(50, 30)):
+    """A workflow text meshing sources.synthetic over the default 10 km x 6 km box."""
+    cols = list(zip(*faults)) if faults else [[], [], [], [], []]
+    params = (
+        f"thicknesses: {list(thicknesses)}, fold_amplitude: {fold}, fault_x: {list(cols[0])}, "
+        f"fault_y: {list(cols[1])}, fault_strike: {list(cols[2])}, fault_dip: {list(cols[3])}, "
+        f"fault_throw: {list(cols[4])}"
+    )
+    return (
+        "basinmesh: 1\nname: cgm-test\nstages:\n"
+        f"  read: {{ type: sources.synthetic, params: {{ {params} }} }}\n" + CHAIN.format(ci=cells[0], cj=cells[1], out=out)
+    )
+
+
+def synthetic_volume(faults, thicknesses):
+    """Box area x thickness, less each dipping fault's heave strip (a north-south fault across the box)."""
+    area = 10000.0 * 6000.0
+    for _, _, strike, dip, throw in faults:
+        assert strike % 180 == 0, "the formula is for north-south faults"
+        area -= 6000.0 * throw / math.tan(math.radians(dip)) if dip < 90 else 0.0
+    return area * sum(thicknesses)
+
+
+class Mesher(unittest.TestCase):
+    def setUp(self):
+        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-cgm-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def run_text(self, text, *args):
+        wf = self.tmp / "wf.yaml"
+        wf.write_text(text)
+        return subprocess.run([BIN, "run", str(wf), *args], capture_output=True, text=True, timeout=600)
+
+    def check(self, vtu, volume, rtol):
+        """The checker's verdict (validity, conformity, volume); returns its statistics."""
+        report = mesh_checker.check(str(vtu), expect_volume=volume, volume_rtol=rtol)
+        self.assertTrue(report["ok"], report["violations"])
+        return report["statistics"]
+
+    def mesh_synthetic(self, faults, thicknesses=(250, 300, 200, 350), fold=0, rtol=1e-6, **kw):
+        """Without a fold every face is planar, so the volume is exact; a fold costs the
+        bilinear faces' chord error on the curved horizons."""
+        out = self.tmp / "mesh.vtu"
+        r = self.run_text(synthetic(out, faults, thicknesses, fold=fold, **kw))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return self.check(out, synthetic_volume(faults, thicknesses), rtol)
+
+    def test_synthetic_without_faults_is_all_hexahedra(self):
+        report = self.mesh_synthetic([], fold=80)  # both sides of each column follow the same fold
+        self.assertEqual(report["cells_by_type"], {"hexahedron": 50 * 30 * 4})
+
+    def test_synthetic_folded_and_faulted(self):
+        report = self.mesh_synthetic([(5000, 3000, 0, 60, 120)], fold=80, rtol=1e-5)
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.9)
+
+    def test_synthetic_vertical_fault(self):
+        report = self.mesh_synthetic([(5000, 3000, 0, 90, 60)])
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.9)
+
+    def test_synthetic_dipping_fault(self):
+        report = self.mesh_synthetic([(5000, 3000, 0, 60, 120)])
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.9)
+
+    def test_synthetic_three_faults(self):
+        faults = [(2500, 3000, 0, 70, 80), (5000, 3000, 180, 90, 50), (7500, 3000, 0, 60, 120)]
+        report = self.mesh_synthetic(faults, cells=(80, 40))
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.85)
+
+    def ringmesh(self, name):
+        path = RINGMESH / f"{name}.ml"
+        if not path.exists():
+            self.skipTest(f"{path} is absent (../shared not beside the checkout)")
+        return path
+
+    def test_modelA1_every_cell_a_hexahedron_and_the_box_volume(self):
+        out = self.tmp / "a1.vtu"
+        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA1")), str(out)], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        report = self.check(out, BOX_VOLUME, 1e-3)
+        self.assertEqual(report["cells_by_type"], {"hexahedron": 100 * 100 * 4})
+
+    def test_modelA2_conforming_across_faults_and_hex_dominant(self):
+        out = self.tmp / "a2.vtu"
+        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(out)], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        report = self.check(out, BOX_VOLUME, 1e-3)
+        self.assertGreaterEqual(report["hex_fraction_by_count"], 0.75)
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.90)
+        import meshio
+
+        m = meshio.read(out)
+        counts = {}
+        for block in m.cells:
+            counts[block.type] = counts.get(block.type, 0) + len(block.data)
+        self.assertEqual(counts, report["cells_by_type"])
+        # The same bytes whatever the thread count (same file name: the VTU names its faces file).
+        (self.tmp / "one").mkdir()
+        again = self.tmp / "one" / "a2.vtu"
+        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(again), "--threads", "1"],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(out.read_bytes(), again.read_bytes())
+
+    def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
+        cases = {
+            "modelA4": "fault F1fault ends inside the model",
+            "modelA5": "fault f1 leaves 3 lips on the horizon (faults that meet?)",
+        }
+        for name, message in cases.items():
+            out = self.tmp / f"{name}.vtu"
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh(name)), str(out)], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1, name)
+            self.assertIn(message, r.stderr, name)
+            self.assertIn("not supported yet", r.stderr, name)
+            self.assertFalse(out.exists(), name)
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() else 1)
