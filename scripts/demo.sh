@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The main job on a fresh machine: set up, build, and mesh-prepare the bundled
-# sample basin (a synthetic faulted basin), writing a file ParaView opens.
+# The main job on a fresh machine: set up, build, and mesh the bundled sample
+# basin (a synthetic faulted basin), writing files ParaView opens.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh" -DBASINMESH_TESTS=OFF -DBASINMESH_BENCHMARKS=OFF
 out=${OUT_DIR:-$root/out}
 mkdir -p "$out"
 "$root/build/bin/basinmesh" run "$root/workflows/sample-basin.yaml" \
-  --set write.path="$out/sample-basin.vtp" --report "$out/sample-basin.run.json"
+  --set surfaces.path="$out/sample-basin.vtp" --set write.path="$out/sample-basin.vtu" \
+  --report "$out/sample-basin.run.json"
 echo
-echo "Result: $out/sample-basin.vtp (open it in ParaView; colour by 'surface' or 'role')"
+echo "Volume mesh: $out/sample-basin.vtu (open it in ParaView; colour by 'layer', 'block' or 'cell_type')"
+echo "Surfaces: $out/sample-basin.vtp (colour by 'surface' or 'role')"
 echo "Run report: $out/sample-basin.run.json"

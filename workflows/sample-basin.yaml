@@ -1,6 +1,7 @@
-# The bundled sample basin: four layers over a 10 km x 6 km box, gently folded,
-# cut by a dipping and a vertical normal fault; every surface written for ParaView.
-#   basinmesh run workflows/sample-basin.yaml --set write.path=out/sample-basin.vtp
+# The bundled sample basin: four layers over a 10 km x 6 km box, gently folded, cut by a dipping
+# and a vertical normal fault, meshed by the constrained-grid chain (workflows/cgm.yaml's stages);
+# the surfaces and the volume mesh both written for ParaView.
+#   basinmesh run workflows/sample-basin.yaml --set surfaces.path=out/sample-basin.vtp --set write.path=out/sample-basin.vtu
 basinmesh: 1
 name: sample-basin
 stages:
@@ -15,7 +16,10 @@ stages:
       fault_strike: [10, 190]
       fault_dip: [60, 90]
       fault_throw: [120, 60]
-  write:
-    type: writers.vtp
-    in: { model: basin.model }
-    params: { path: sample-basin.vtp }
+  surfaces: { type: writers.vtp,         in: { model: basin.model },   params: { path: sample-basin.vtp } }
+  unfold:   { type: unfolders.harmonic,  in: { model: basin.model } }
+  grid:     { type: gridders.coons,      in: { model: unfold.model },  params: { cells: [100, 60] } }
+  match:    { type: matchers.nearest,    in: { grids: grid.grids } }
+  map:      { type: mappers.barycentric, in: { grids: match.grids } }
+  assemble: { type: assemblers.columns,  in: { grids: map.grids } }
+  write:    { type: writers.vtu,         in: { mesh: assemble.mesh },  params: { path: sample-basin.vtu } }
