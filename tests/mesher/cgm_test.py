@@ -133,9 +133,21 @@ class Mesher(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(out.read_bytes(), again.read_bytes())
 
+    def test_modelA4_a_fault_ending_inside_the_model(self):
+        # F1 ends inside the model, its tip 3 km apart between horizons: each horizon takes the part
+        # of the chain its trace reaches; near the tip crossing lips are welded.
+        out = self.tmp / "a4.vtu"
+        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "grid.cells=[50,50]"],
+                           capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        report = self.check(out, BOX_VOLUME, 1e-3)
+        self.assertGreaterEqual(report["hex_fraction_by_count"], 0.75)
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.90)
+
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
-            "modelA4": "fault F1fault ends inside the model",
+            # At 100 x 100 F2's trace moves 3 km along the south side between horizons: too far to follow.
+            "modelA4": "moves too far between horizons for one grid line to follow it",
             "modelA5": "fault f1 leaves 3 lips on the horizon (faults that meet?)",
         }
         for name, message in cases.items():
@@ -143,7 +155,7 @@ class Mesher(unittest.TestCase):
             r = subprocess.run([BIN, "mesh", str(self.ringmesh(name)), str(out)], capture_output=True, text=True)
             self.assertEqual(r.returncode, 1, name)
             self.assertIn(message, r.stderr, name)
-            self.assertIn("not supported yet", r.stderr, name)
+            self.assertRegex(r.stderr, "not supported yet|does not make yet", name)
             self.assertFalse(out.exists(), name)
 
 

@@ -1,4 +1,4 @@
-add_library(basinmesh_assembly_core STATIC column_assembly.cpp fault_conformity.cpp)
+add_library(basinmesh_assembly_core STATIC column_assembly.cpp fault_conformity.cpp lip_welding.cpp)
 target_include_directories(basinmesh_assembly_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_assembly_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
 

@@ -1,6 +1,7 @@
 #include "column_assembly.hpp"
 
 #include "fault_conformity.hpp"
+#include "lip_welding.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
 
@@ -100,29 +101,58 @@ class PointIndex {
   std::vector<std::unordered_map<std::size_t, std::vector<std::int64_t>>> alias_;
 };
 
-void check_column_conforming(const GridStack& grids) {
+// Where a fault ends inside the model its walls may stop at different places on different
+// horizons, but an edge is on one fault or none on every horizon.
+void check_walls_agree(const GridStack& grids) {
   const auto& model = *grids.model;
-  for (std::size_t h = 1; h < grids.horizons.size(); ++h)
-    for (std::size_t n = 0; n < grids.nodes_per_horizon(); ++n)
-      if (grids.horizons[h].edge_fault[n] != grids.horizons[0].edge_fault[n]) {
-        char buffer[64];
-        std::snprintf(buffer, sizeof buffer, "(%zu,%zu)", n % grids.ni, n / grids.ni);
-        throw std::invalid_argument(
-            "the fault walls of horizon " + model.horizons[h].name + " differ from those of " + model.horizons[0].name +
-            " at grid node " + buffer +
-            ": assemblers.columns needs every fault on the same grid nodes on every horizon (matchers.nearest "
-            "placement: shared, and faults that cut every horizon); cut cells across columns are not supported yet");
+  for (std::size_t n = 0; n < grids.nodes_per_horizon(); ++n)
+    for (int e = 0; e < 4; ++e) {
+      std::int16_t seen = -1;
+      for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
+        const std::int16_t f = grids.horizons[h].edge_fault[n][e];
+        if (f < 0) continue;
+        if (seen >= 0 && f != seen) {
+          char buffer[64];
+          std::snprintf(buffer, sizeof buffer, "(%zu,%zu)", n % grids.ni, n / grids.ni);
+          throw std::invalid_argument("faults " + model.faults[static_cast<std::size_t>(seen)].name + " and " +
+                                      model.faults[static_cast<std::size_t>(f)].name + " use the same grid edge at " +
+                                      buffer +
+                                      " on different horizons: assemblers.columns needs one chain per "
+                                      "fault (matchers.nearest placement: shared); cut cells across columns are not "
+                                      "supported yet");
+        }
+        seen = f;
       }
+    }
+}
+
+// Welding leaves points no cell uses: renumber the rest, keeping their order.
+void remove_unused_points(VolumeMesh& mesh) {
+  std::vector<std::int64_t> id(mesh.point_count(), -1);
+  for (const auto v : mesh.connectivity) id[static_cast<std::size_t>(v)] = 0;
+  std::int64_t next = 0;
+  std::vector<double> points;
+  points.reserve(mesh.points.size());
+  for (std::size_t v = 0; v < id.size(); ++v) {
+    if (id[v] < 0) continue;
+    id[v] = next++;
+    points.insert(points.end(), mesh.points.begin() + static_cast<std::ptrdiff_t>(3 * v),
+                  mesh.points.begin() + static_cast<std::ptrdiff_t>(3 * v + 3));
+  }
+  if (next == static_cast<std::int64_t>(mesh.point_count())) return;
+  mesh.points = std::move(points);
+  for (auto& v : mesh.connectivity) v = id[static_cast<std::size_t>(v)];
+  for (auto& v : mesh.face_connectivity) v = id[static_cast<std::size_t>(v)];
 }
 
 }  // namespace
 
-VolumeMesh assemble_columns(const GridStack& grids, AssemblyReport& report) {
+VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report) {
   if (grids.horizons.size() < 2) throw std::invalid_argument("assemblers.columns needs at least two horizons");
   for (const auto& g : grids.horizons)
     if (g.xyz.size() != grids.nodes_per_horizon())
       throw std::invalid_argument("assemblers.columns needs grids mapped to 3D (a mappers.* stage before it)");
-  check_column_conforming(grids);
+  check_walls_agree(grids);
   const auto& model = *grids.model;
   VolumeMesh mesh;
   mesh.crs = model.crs;
@@ -133,18 +163,30 @@ VolumeMesh assemble_columns(const GridStack& grids, AssemblyReport& report) {
   const std::size_t nh = grids.horizons.size();
   const std::size_t nf = model.faults.size();
 
+  // A quad a fault crosses diagonally on any horizon is halved in every layer, so that the
+  // layers' shared faces stay two triangles where a fault's tip moves between horizons.
+  std::vector<std::uint8_t> halved(grids.nodes_per_horizon(), 0);  // 1 diagonal, 2 anti-diagonal
+  for (const auto& g : grids.horizons)
+    for (std::size_t q = 0; q < grids.nodes_per_horizon(); ++q) {
+      const std::uint8_t cut = g.edge_fault[q][kDiagonal] >= 0 ? 1 : g.edge_fault[q][kAntiDiagonal] >= 0 ? 2 : 0;
+      if (cut && halved[q] && cut != halved[q])
+        throw std::invalid_argument("two faults cross quad (" + std::to_string(q % grids.ni) + "," +
+                                    std::to_string(q / grids.ni) + "): crossing faults are not supported yet");
+      if (cut) halved[q] = cut;
+    }
   std::vector<ColumnCell> cells;
-  const HorizonGrid& g0 = grids.horizons[0];
   for (std::size_t k = 0; k + 1 < nh; ++k) {
     const HorizonGrid& top = grids.horizons[k];
+    const HorizonGrid& bottom = grids.horizons[k + 1];
+    // A layer's walls: the fault edges of its upper or its lower horizon.
+    auto wall = [&](std::size_t n, GridEdge e) {
+      return top.edge_fault[n][e] >= 0 ? top.edge_fault[n][e] : bottom.edge_fault[n][e];
+    };
     for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
       for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
-        const auto& walls = g0.edge_fault[grids.node(i, j)];
-        const bool diagonal = walls[kDiagonal] >= 0;
-        const bool anti = walls[kAntiDiagonal] >= 0;
-        if (diagonal && anti)
-          throw std::invalid_argument("two faults cross quad (" + std::to_string(i) + "," + std::to_string(j) +
-                                      "): crossing faults are not supported yet");
+        const std::size_t q = grids.node(i, j);
+        const bool diagonal = halved[q] == 1;
+        const bool anti = halved[q] == 2;
         std::vector<Part> parts;
         if (diagonal)
           parts.assign(kDiagonalHalves.begin(), kDiagonalHalves.end());
@@ -176,11 +218,11 @@ VolumeMesh assemble_columns(const GridStack& grids, AssemblyReport& report) {
             const std::uint32_t ia = i + a.di, ja = j + a.dj, ib = i + b.di, jb = j + b.dj;
             std::int16_t fault = -1;
             if (ja == jb)
-              fault = g0.edge_fault[grids.node(std::min(ia, ib), ja)][kEast];
+              fault = wall(grids.node(std::min(ia, ib), ja), kEast);
             else if (ia == ib)
-              fault = g0.edge_fault[grids.node(ia, std::min(ja, jb))][kNorth];
+              fault = wall(grids.node(ia, std::min(ja, jb)), kNorth);
             else
-              fault = diagonal ? walls[kDiagonal] : walls[kAntiDiagonal];
+              fault = wall(q, diagonal ? kDiagonal : kAntiDiagonal);
             cell.side_fault[e] = fault;
             cell.side_tag[e] = -1;
             if (fault >= 0)
@@ -206,7 +248,16 @@ VolumeMesh assemble_columns(const GridStack& grids, AssemblyReport& report) {
   for (const char* side : {"south", "east", "north", "west"}) mesh.face_tag_names.push_back(side);
   std::unordered_map<std::size_t, std::vector<std::int64_t>> pillars;
   for (const std::size_t n : index.split_nodes()) pillars[n] = index.pillar(n);
+  // Crossing lips are welded within a fraction of the mean layer thickness.
+  double z_top = 0, z_bottom = 0;
+  for (const auto& p : grids.horizons.front().xyz) z_top += p[2] / static_cast<double>(grids.nodes_per_horizon());
+  for (const auto& p : grids.horizons.back().xyz) z_bottom += p[2] / static_cast<double>(grids.nodes_per_horizon());
+  const double layer = (z_top - z_bottom) / static_cast<double>(nh - 1);
+  const WeldReport weld = weld_crossing_lips(cells, pillars, settings.weld_tolerance * layer, mesh);
+  report.welded = weld.pairs;
+  report.largest_weld = weld.largest_move;
   const ConformityReport conformity = emit_cells(cells, pillars, nh, mesh);
+  remove_unused_points(mesh);
   report.hexahedra = conformity.hexahedra;
   report.wedges = conformity.wedges;
   report.pyramids = conformity.pyramids;

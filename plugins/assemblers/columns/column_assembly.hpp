@@ -10,9 +10,16 @@
 
 namespace basinmesh::assembly {
 
+struct AssemblySettings {
+  double weld_tolerance = 0.05;  // crossing lips welded within this fraction of the mean layer thickness
+};
+
 struct AssemblyReport {
   std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
-  std::size_t split_cells = 0;  // column cells cut into pyramids and tets to meet the other side of a fault
+  std::size_t split_cells = 0;
+  std::size_t welded = 0;   // lip copies welded where a fault's throw changes sign (near its tip)
+  double largest_weld = 0;  // the largest move that welding made  // column cells cut into pyramids and tets to meet
+                            // the other side of a fault
   double min_scaled_jacobian = 1;
   double volume = 0;
   std::size_t fault_faces = 0;  // cell faces on fault walls
@@ -21,6 +28,6 @@ struct AssemblyReport {
 // Throws std::invalid_argument, writing nothing, when the stack is not
 // column-conforming (fault walls differ between horizons), when a layer
 // pinches out, or when a cell would be inverted.
-VolumeMesh assemble_columns(const GridStack& grids, AssemblyReport& report);
+VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report);
 
 }  // namespace basinmesh::assembly

@@ -24,12 +24,19 @@ class ColumnAssembler final : public Stage {
             "writing nothing, a stack whose fault walls differ between horizons, a layer without thickness, or "
             "an inverted cell.")
         .input<GridStack>("grids", "grids mapped to 3D, the same fault walls on every horizon")
-        .output<VolumeMesh>("mesh", "the hex-dominant volume mesh");
+        .output<VolumeMesh>("mesh", "the hex-dominant volume mesh")
+        .param<double>("weld_tolerance", 0.05,
+                       "lips that cross on a fault between two grid nodes (a throw changing sign near a tip, or "
+                       "equal to a layer's thickness) are welded at their midpoint when this close, as a fraction "
+                       "of the mean layer thickness; farther apart the stage refuses")
+        .range(0, 0.5);
   }
 
   void run(RunContext& ctx) override {
+    AssemblySettings settings;
+    settings.weld_tolerance = ctx.params().real("weld_tolerance");
     AssemblyReport report;
-    auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), report);
+    auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), settings, report);
     const double cells = static_cast<double>(mesh.cell_count());
     ctx.info(std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
              std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +

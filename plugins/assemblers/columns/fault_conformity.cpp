@@ -3,6 +3,7 @@
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 
 namespace basinmesh::assembly {
@@ -117,6 +118,63 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     return inside;
   };
 
+  // The rungs of every fault wall: each adjacent cell's top and bottom edges on it (horizon lips),
+  // from the wall's smaller grid node to its larger one, sorted from the top down. Where a
+  // fault ends inside the model two rungs may share an end.
+  using Rung = std::pair<std::int64_t, std::int64_t>;
+  auto wall_key = [](std::size_t a, std::size_t b) { return std::pair{std::min(a, b), std::max(a, b)}; };
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<Rung>> wall_rungs;
+  for (const ColumnCell& c : cells)
+    for (int e = 0; e < c.corners; ++e) {
+      if (c.side_fault[e] < 0) continue;
+      const int f = (e + 1) % c.corners;
+      const bool forward = c.node[e] < c.node[f];
+      auto& list = wall_rungs[wall_key(c.node[e], c.node[f])];
+      list.push_back(forward ? Rung{c.up[e], c.up[f]} : Rung{c.up[f], c.up[e]});
+      list.push_back(forward ? Rung{c.down[e], c.down[f]} : Rung{c.down[f], c.down[e]});
+    }
+  for (auto& [key, list] : wall_rungs) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    std::sort(list.begin(), list.end(), [&](const Rung& a, const Rung& b) {
+      if (out.z(a.first) != out.z(b.first)) return out.z(a.first) > out.z(b.first);
+      if (out.z(a.second) != out.z(b.second)) return out.z(a.second) > out.z(b.second);
+      return a < b;
+    });
+    for (std::size_t r = 1; r < list.size(); ++r)
+      if (out.z(list[r].second) > out.z(list[r - 1].second)) {
+        char buffer[200];
+        std::snprintf(buffer, sizeof buffer,
+                      "two horizon lips cross on a fault between two grid nodes: one at z %.6g then %.6g, the other "
+                      "at z %.6g then %.6g",
+                      out.z(list[r - 1].first), out.z(list[r - 1].second), out.z(list[r].first), out.z(list[r].second));
+        throw std::invalid_argument(std::string(buffer) +
+                                    " (the throw changes by more than a layer there); not supported yet");
+      }
+  }
+  // The pieces of a cell's fault face between consecutive rungs, outward (a = corner e, b = corner e+1).
+  auto fault_pieces = [&](const ColumnCell& c, int e) {
+    const int f = (e + 1) % c.corners;
+    const bool forward = c.node[e] < c.node[f];
+    const auto& list = wall_rungs.at(wall_key(c.node[e], c.node[f]));
+    auto index = [&](std::int64_t a, std::int64_t b) {
+      const Rung r = forward ? Rung{a, b} : Rung{b, a};
+      return static_cast<std::size_t>(std::find(list.begin(), list.end(), r) - list.begin());
+    };
+    const std::size_t top = index(c.up[e], c.up[f]);
+    const std::size_t bottom = index(c.down[e], c.down[f]);
+    std::vector<std::vector<std::int64_t>> pieces;
+    for (std::size_t r = top; r < bottom; ++r) {
+      const auto& [ua, ub] = forward ? list[r] : Rung{list[r].second, list[r].first};
+      const auto& [da, db] = forward ? list[r + 1] : Rung{list[r + 1].second, list[r + 1].first};
+      std::vector<std::int64_t> poly;
+      for (const std::int64_t v : {da, db, ub, ua})
+        if (poly.empty() || (poly.back() != v && poly.front() != v)) poly.push_back(v);
+      if (poly.size() >= 3) pieces.push_back(std::move(poly));
+    }
+    return pieces;
+  };
+
   for (const ColumnCell& c : cells) {
     const int m = c.corners;
     std::array<std::vector<std::int64_t>, 4> hang;
@@ -163,6 +221,11 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     const int a = wall, b = (wall + 1) % m;
     const int dd = (wall + m - 1) % m, cc = (wall + 2) % m;  // the inner corners (one for a triangle)
     bool clean = walls == 1 && hang[a].size() == hang[b].size();
+    if (clean) {
+      const auto pieces = fault_pieces(c, wall);
+      clean = pieces.size() == hang[a].size() + 1 &&
+              std::all_of(pieces.begin(), pieces.end(), [](const auto& p) { return p.size() == 4; });
+    }
     for (int k = 0; k < m; ++k)
       if (k != a && k != b && !hang[k].empty()) clean = false;
     if (clean) {
@@ -218,20 +281,15 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       const int f = (e + 1) % m;
       const auto& ha = hang[e];  // on corner e's pillar, top first
       const auto& hb = hang[f];
-      if (c.side_fault[e] >= 0) {  // the fault: quads between consecutive points of both pillars
-        std::vector<std::int64_t> pa{d[e]}, pb{d[f]};
-        pa.insert(pa.end(), ha.rbegin(), ha.rend());
-        pb.insert(pb.end(), hb.rbegin(), hb.rend());
-        pa.push_back(u[e]);
-        pb.push_back(u[f]);
-        if (pa.size() != pb.size())
-          throw std::invalid_argument(
-              "layer " + std::to_string(c.layer + 1) +
-              ": the lips of the other side of the fault cross this cell's fault face between two grid nodes "
-              "(the throw changes by more than a layer there); not supported yet");
-        for (std::size_t t = 0; t + 1 < pa.size(); ++t) {
-          out.cell(CellType::pyramid, {pa[t], pa[t + 1], pb[t + 1], pb[t], o}, c);
-          out.face({pa[t], pb[t], pb[t + 1], pa[t + 1]}, c.side_tag[e]);
+      if (c.side_fault[e] >= 0) {  // the fault: the pieces between consecutive rungs
+        for (const auto& piece : fault_pieces(c, e)) {
+          if (piece.size() == 4) {
+            out.pyramid({piece[0], piece[1], piece[2], piece[3]}, o, c);
+            out.face({piece[0], piece[1], piece[2], piece[3]}, c.side_tag[e]);
+          } else {
+            out.tetra({piece[0], piece[1], piece[2], o}, c);
+            out.face({piece[0], piece[1], piece[2]}, c.side_tag[e]);
+          }
           ++out.report.fault_faces;
         }
       } else if (ha.empty() && hb.empty()) {

@@ -3,6 +3,11 @@
 #include "triangle_locator.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace basinmesh::mapping {
@@ -26,12 +31,170 @@ Vec3 evaluate(const UnfoldedHorizon& h, const TriangleLocator& locator, std::siz
 
 }  // namespace
 
-GridStack map_to_3d(const GridStack& grids, MapReport& report) {
+namespace {
+
+// A copy of a split node: where it steps into its side of the faults.
+struct SideStep {
+  std::size_t node;
+  std::uint8_t copy;
+  Vec2 step;
+};
+
+// The position on side `step` of point p (on or next to a fault path), or nothing outside the horizon.
+std::optional<std::pair<Vec3, std::int32_t>> on_side(const UnfoldedHorizon& h, const TriangleLocator& locator,
+                                                     const Vec2& p, const Vec2& step) {
+  const auto where = locator.locate({p[0] + step[0], p[1] + step[1]}, 1e-6);
+  if (!where) return std::nullopt;
+  return std::pair{evaluate(h, locator, where->triangle, p), h.triangle_block[where->triangle]};
+}
+
+double distance_to_line(const Vec3& p, const Vec3& c, const Vec3& d) {
+  const Vec3 v{p[0] - c[0], p[1] - c[1], p[2] - c[2]};
+  const double t = v[0] * d[0] + v[1] * d[1] + v[2] * d[2];
+  return std::hypot(v[0] - t * d[0], v[1] - t * d[1], v[2] - t * d[2]);
+}
+
+// The line that best fits points (their mean and principal direction, by power iteration).
+std::pair<Vec3, Vec3> fit_line(const std::vector<Vec3>& points) {
+  Vec3 c{0, 0, 0};
+  for (const auto& p : points)
+    for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(points.size());
+  std::array<std::array<double, 3>, 3> m{};
+  for (const auto& p : points)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) m[a][b] += (p[a] - c[a]) * (p[b] - c[b]);
+  Vec3 d{0, 0, 1};  // pillars are steep: start from the vertical
+  for (int it = 0; it < 64; ++it) {
+    Vec3 e{0, 0, 0};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) e[a] += m[a][b] * d[b];
+    const double n = std::hypot(e[0], e[1], e[2]);
+    if (!(n > 0)) break;
+    for (int a = 0; a < 3; ++a) d[a] = e[a] / n;
+  }
+  return {c, d};
+}
+
+// Arc length of a polyline at each vertex.
+std::vector<double> arc(const std::vector<Vec2>& p) {
+  std::vector<double> s(p.size(), 0.0);
+  for (std::size_t k = 1; k < p.size(); ++k) s[k] = s[k - 1] + std::hypot(p[k][0] - p[k - 1][0], p[k][1] - p[k - 1][1]);
+  return s;
+}
+
+Vec2 at_arc(const std::vector<Vec2>& p, const std::vector<double>& s, double t) {
+  const auto it = std::upper_bound(s.begin(), s.end(), t);
+  const std::size_t k = std::clamp<std::size_t>(static_cast<std::size_t>(it - s.begin()), 1, p.size() - 1);
+  const double span = s[k] - s[k - 1];
+  const double f = span > 0 ? std::clamp((t - s[k - 1]) / span, 0.0, 1.0) : 0.0;
+  return {p[k - 1][0] + f * (p[k][0] - p[k - 1][0]), p[k - 1][1] + f * (p[k][1] - p[k - 1][1])};
+}
+
+double arc_of(const std::vector<Vec2>& p, const std::vector<double>& s, const Vec2& q) {
+  double best = std::numeric_limits<double>::max(), at = 0;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+    const Vec2 d{p[k + 1][0] - p[k][0], p[k + 1][1] - p[k][1]};
+    const double len2 = d[0] * d[0] + d[1] * d[1];
+    const double t = len2 > 0 ? std::clamp(((q[0] - p[k][0]) * d[0] + (q[1] - p[k][1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
+    const double e = std::hypot(q[0] - p[k][0] - t * d[0], q[1] - p[k][1] - t * d[1]);
+    if (e < best) {
+      best = e;
+      at = s[k] + t * (s[k + 1] - s[k]);
+    }
+  }
+  return at;
+}
+
+// A fault whose wall touches node n, or -1.
+std::int16_t fault_at(const GridStack& grids, const HorizonGrid& g, std::size_t n) {
+  const std::uint32_t i = static_cast<std::uint32_t>(n % grids.ni), j = static_cast<std::uint32_t>(n / grids.ni);
+  auto edge = [&](std::uint32_t ii, std::uint32_t jj, GridEdge e) { return g.edge_fault[grids.node(ii, jj)][e]; };
+  for (const std::int16_t f :
+       {edge(i, j, kEast), edge(i, j, kNorth), edge(i, j, kDiagonal), i > 0 ? edge(i - 1, j, kEast) : std::int16_t{-1},
+        j > 0 ? edge(i, j - 1, kNorth) : std::int16_t{-1},
+        i > 0 && j > 0 ? edge(i - 1, j - 1, kDiagonal) : std::int16_t{-1},
+        i > 0 ? edge(i - 1, j, kAntiDiagonal) : std::int16_t{-1},
+        j > 0 ? edge(i, j - 1, kAntiDiagonal) : std::int16_t{-1}})
+    if (f >= 0) return f;
+  return -1;
+}
+
+// Every copy of a split node, on every horizon, slid along its own lip onto one line, the
+// node's pillar, fitted through them all. The two sides' lips then cross the pillar at the
+// same place, so the other side's lips meet a cell's fault edge on the edge (exactly on a
+// planar fault), not beside it. Copies on the border stay: they lie on the fault's line on
+// the box side already.
+void align_pillars(GridStack& out, const std::vector<std::unique_ptr<TriangleLocator>>& locators,
+                   const std::vector<std::vector<SideStep>>& steps, MapReport& report) {
+  const auto& unfolded = *out.unfolded;
+  std::map<std::size_t, std::vector<std::pair<std::size_t, std::size_t>>> by_node;  // node -> (horizon, step)
+  for (std::size_t h = 0; h < steps.size(); ++h)
+    for (std::size_t k = 0; k < steps[h].size(); ++k) by_node[steps[h][k].node].emplace_back(h, k);
+  for (const auto& [n, list] : by_node) {
+    std::vector<Vec3> points;
+    for (const auto& [h, k] : list) points.push_back(copy_xyz(out.horizons[h], n, steps[h][k].copy));
+    const auto [centre, direction] = fit_line(points);
+    for (const auto& [h, k] : list) {
+      HorizonGrid& g = out.horizons[h];
+      if (g.flags[n] & kBorder) continue;
+      const std::int16_t f = fault_at(out, g, n);
+      const UnfoldedHorizon& uh = unfolded.horizons[h];
+      const auto path = std::find_if(uh.fault_paths.begin(), uh.fault_paths.end(),
+                                     [&](const FaultPath& fp) { return fp.fault == f; });
+      if (path == uh.fault_paths.end()) continue;
+      const auto& p = path->path.points;
+      const auto s = arc(p);
+      const SideStep& step = steps[h][k];
+      const std::uint32_t i = static_cast<std::uint32_t>(n % out.ni), j = static_cast<std::uint32_t>(n / out.ni);
+      const Vec2& neighbour = g.uv[out.node(i > 0 ? i - 1 : i + 1, j)];
+      const double window = std::hypot(g.uv[n][0] - neighbour[0], g.uv[n][1] - neighbour[1]);
+      const double s0 = arc_of(p, s, g.uv[n]);
+      auto miss = [&](double t) {
+        const auto x = on_side(uh, *locators[h], at_arc(p, s, t), step.step);
+        return x ? distance_to_line(x->first, centre, direction) : std::numeric_limits<double>::max();
+      };
+      // Sample the lip a cell either way, then narrow the best bracket by golden sections.
+      const double lo = std::max(0.0, s0 - window), hi = std::min(s.back(), s0 + window);
+      constexpr int kSamples = 40;
+      double best_t = s0, best = miss(s0);
+      for (int q = 0; q <= kSamples; ++q)
+        if (const double t = lo + (hi - lo) * q / kSamples, e = miss(t); e < best) {
+          best = e;
+          best_t = t;
+        }
+      double a = std::max(lo, best_t - (hi - lo) / kSamples), b = std::min(hi, best_t + (hi - lo) / kSamples);
+      constexpr double kGolden = 0.6180339887498949;
+      for (int it = 0; it < 40; ++it) {
+        const double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+        if (miss(x1) < miss(x2))
+          b = x2;
+        else
+          a = x1;
+      }
+      const double t = 0.5 * (a + b);
+      const auto x = on_side(uh, *locators[h], at_arc(p, s, t), step.step);
+      if (!x || miss(t) > best) continue;
+      Vec3& target = step.copy == 0 ? g.xyz[n] : const_cast<Vec3&>(copy_xyz(g, n, step.copy));
+      report.largest_slide = std::max(
+          report.largest_slide, std::hypot(x->first[0] - target[0], x->first[1] - target[1], x->first[2] - target[2]));
+      target = x->first;
+      ++report.aligned;
+    }
+  }
+}
+
+}  // namespace
+
+GridStack map_to_3d(const GridStack& grids, const MapSettings& settings, MapReport& report) {
   GridStack out = grids;
-  for (std::size_t hi = 0; hi < out.horizons.size(); ++hi) {
+  const std::size_t nh = out.horizons.size();
+  std::vector<std::unique_ptr<TriangleLocator>> locators;
+  std::vector<std::vector<SideStep>> steps(nh);
+  for (std::size_t hi = 0; hi < nh; ++hi) {
     HorizonGrid& g = out.horizons[hi];
     const UnfoldedHorizon& h = grids.unfolded->horizons[hi];
-    const TriangleLocator locator(h);
+    locators.push_back(std::make_unique<TriangleLocator>(h));
+    const TriangleLocator& locator = *locators.back();
     const std::string& name = grids.model->horizons[hi].name;
     g.xyz.assign(out.nodes_per_horizon(), Vec3{0, 0, 0});
     g.block.assign(out.nodes_per_horizon(), -1);
@@ -42,10 +205,9 @@ GridStack map_to_3d(const GridStack& grids, MapReport& report) {
         const Vec2& p = g.uv[n];
         const std::uint8_t copies = node_copy_count(out, g, i, j);
         for (std::uint8_t c = 0; c < copies; ++c) {
-          Vec2 q = p;
+          Vec2 step{0, 0};
           if (copies > 1) {  // step into a sector of this copy's side
-            int s = 0;
-            while (s < 8) {
+            for (int s = 0; s < 8; ++s) {
               const int i1 = static_cast<int>(i) + kDirection[s][0], j1 = static_cast<int>(j) + kDirection[s][1];
               const int i2 = static_cast<int>(i) + kDirection[(s + 1) % 8][0];
               const int j2 = static_cast<int>(j) + kDirection[(s + 1) % 8][1];
@@ -55,32 +217,31 @@ GridStack map_to_3d(const GridStack& grids, MapReport& report) {
               if (inside && node_copy(out, g, i, j, s) == c) {
                 const Vec2& a = g.uv[out.node(static_cast<std::uint32_t>(i1), static_cast<std::uint32_t>(j1))];
                 const Vec2& b = g.uv[out.node(static_cast<std::uint32_t>(i2), static_cast<std::uint32_t>(j2))];
-                q = {p[0] + kNudge * (0.5 * (a[0] + b[0]) - p[0]), p[1] + kNudge * (0.5 * (a[1] + b[1]) - p[1])};
+                step = {kNudge * (0.5 * (a[0] + b[0]) - p[0]), kNudge * (0.5 * (a[1] + b[1]) - p[1])};
                 break;
               }
-              ++s;
             }
+            steps[hi].push_back({n, c, step});
           }
-          const auto where = locator.locate(q, 1e-6);
-          if (!where) {
+          const auto x = on_side(h, locator, p, step);
+          if (!x) {
             char buffer[160];
             std::snprintf(buffer, sizeof buffer,
                           ": grid node (%u,%u) at uv (%.9g, %.9g) lies outside the unfolded horizon", i, j, p[0], p[1]);
             throw std::invalid_argument("horizon " + name + buffer);
           }
-          const Vec3 x = evaluate(h, locator, where->triangle, p);
-          const std::int32_t block = h.triangle_block[where->triangle];
           if (c == 0) {
-            g.xyz[n] = x;
-            g.block[n] = block;
+            g.xyz[n] = x->first;
+            g.block[n] = x->second;
           } else {
-            g.splits.push_back({static_cast<std::uint32_t>(n), c, x, block});
+            g.splits.push_back({static_cast<std::uint32_t>(n), c, x->first, x->second});
             ++report.split;
           }
         }
         ++report.nodes;
       }
   }
+  if (settings.align_pillars) align_pillars(out, locators, steps, report);
   return out;
 }
 

@@ -7,12 +7,18 @@
 
 namespace basinmesh::mapping {
 
+struct MapSettings {
+  bool align_pillars = true;  // slide split copies along their lips onto one pillar line per node
+};
+
 struct MapReport {
   std::size_t nodes = 0;
-  std::size_t split = 0;  // extra copies
+  std::size_t split = 0;    // extra copies
+  std::size_t aligned = 0;  // copies slid onto their node's pillar
+  double largest_slide = 0;
 };
 
 // Throws std::invalid_argument naming a node that lies outside its horizon.
-GridStack map_to_3d(const GridStack& grids, MapReport& report);
+GridStack map_to_3d(const GridStack& grids, const MapSettings& settings, MapReport& report);
 
 }  // namespace basinmesh::mapping

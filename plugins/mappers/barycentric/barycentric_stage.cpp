@@ -15,14 +15,20 @@ class BarycentricMapper final : public Stage {
             "copy per side: each copy is evaluated in a triangle of its own side (reached by a step of 1e-7 "
             "of a cell into the side), so the copies lie on the two lips of the fault.")
         .input<GridStack>("grids", "matched grids in the unfolded plane")
-        .output<GridStack>("grids", "the same grids with 3D positions and split copies");
+        .output<GridStack>("grids", "the same grids with 3D positions and split copies")
+        .param<bool>("align_pillars", true,
+                     "slide every split copy along its own lip onto one line per node (its pillar, fitted through "
+                     "all its copies), so the two sides of a fault meet on common pillars; border copies stay");
   }
 
   void run(RunContext& ctx) override {
+    MapSettings settings;
+    settings.align_pillars = ctx.params().boolean("align_pillars");
     MapReport report;
-    auto grids = map_to_3d(*ctx.in<GridStack>("grids"), report);
+    auto grids = map_to_3d(*ctx.in<GridStack>("grids"), settings, report);
     ctx.info(std::to_string(report.nodes) + " nodes mapped to 3D, " + std::to_string(report.split) +
-             " split copies on fault lips");
+             " split copies on fault lips, " + std::to_string(report.aligned) +
+             " copies slid onto their pillars (largest slide " + std::to_string(report.largest_slide) + ")");
     ctx.out("grids", std::move(grids));
   }
 };

@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -295,6 +296,27 @@ class HorizonMatcher {
 
 namespace {
 
+constexpr std::array<const char*, 4> kSides{"south", "east", "north", "west"};
+
+// The box side a border node lies on (a corner counts as both: -1), or -1 inside.
+int side_of(const GridStack& grids, std::size_t n) {
+  const std::size_t i = n % grids.ni, j = n / grids.ni;
+  const bool s = j == 0, e = i + 1 == grids.ni, nn = j + 1 == grids.nj, w = i == 0;
+  if (s + e + nn + w != 1) return -1;
+  return s ? 0 : e ? 1 : nn ? 2 : 3;
+}
+
+std::size_t nearest_border_node(const GridStack& grids, const HorizonGrid& g, const Vec2& p) {
+  std::size_t best = 0;
+  double d = std::numeric_limits<double>::max();
+  for (std::size_t n = 0; n < grids.nodes_per_horizon(); ++n)
+    if ((g.flags[n] & kBorder) && dist(g.uv[n], p) < d) {
+      d = dist(g.uv[n], p);
+      best = n;
+    }
+  return best;
+}
+
 // The path oriented like the reference path (same end first).
 Polyline2 oriented_like(const Polyline2& path, const Polyline2& reference) {
   const auto& p = path.points;
@@ -391,10 +413,12 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
                                          &g.uv[grids.node(i + 1, j + 1)], &g.uv[grids.node(i, j + 1)]};
       for (int k = 0; k < 4; ++k)
         if (!(cross(*c[k], *c[(k + 1) % 4], *c[(k + 3) % 4]) > 0)) {
-          char buffer[200];
+          char buffer[400];
           std::snprintf(buffer, sizeof buffer,
-                        ": following the shared fault chains folds quad (%u,%u) near uv (%.6g, %.6g); use more cells "
-                        "or placement: per_horizon",
+                        ": following the shared fault chains folds quad (%u,%u) near uv (%.6g, %.6g): a fault's trace "
+                        "moves too far between horizons for one grid line to follow it; try other cells (the "
+                        "alternative, placement: per_horizon, needs cut cells that assemblers.columns does not make "
+                        "yet)",
                         i, j, (*c[0])[0], (*c[0])[1]);
           throw std::invalid_argument(where + buffer);
         }
@@ -423,14 +447,30 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
     }
     return out;
   }
-  // Shared: each fault matched once, on the horizon it cuts nearest the middle of the stack.
+  // Shared: each fault matched once, on the horizon it cuts nearest the middle of the stack, or,
+  // for a fault ending inside the model, on the horizon where it reaches furthest: every other
+  // horizon then takes a part of that chain from the border.
+  auto length = [](const Polyline2& l) {
+    double s = 0;
+    for (std::size_t k = 1; k < l.points.size(); ++k) s += dist(l.points[k - 1], l.points[k]);
+    return s;
+  };
   std::map<std::int32_t, std::size_t> reference;
+  std::map<std::int32_t, double> reach;
   for (std::size_t h = 0; h < nh; ++h)
     for (const auto& path : unfolded.horizons[h].fault_paths) {
       auto [it, fresh] = reference.emplace(path.fault, h);
       const auto middle = static_cast<double>(nh - 1) / 2;
-      if (!fresh && std::abs(static_cast<double>(h) - middle) < std::abs(static_cast<double>(it->second) - middle))
+      const double l = length(path.path);
+      if (path.ends_inside) {
+        if (fresh || l > reach[path.fault]) {
+          it->second = h;
+          reach[path.fault] = l;
+        }
+      } else if (!fresh &&
+                 std::abs(static_cast<double>(h) - middle) < std::abs(static_cast<double>(it->second) - middle)) {
         it->second = h;
+      }
     }
   struct Chain {
     std::vector<std::size_t> nodes;
@@ -454,36 +494,47 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
       chains[f] = std::move(c);
     }
   }
-  // A fault ending inside the model must end at the same grid node on every horizon.
-  for (std::size_t h = 0; h < nh; ++h)
-    for (const auto& path : unfolded.horizons[h].fault_paths) {
-      if (!path.ends_inside) continue;
-      const Chain& c = chains.at(path.fault);
-      auto length = [](const Polyline2& l) {
-        double s = 0;
-        for (std::size_t k = 1; k < l.points.size(); ++k) s += dist(l.points[k - 1], l.points[k]);
-        return s;
-      };
-      const Vec2& a = grids.horizons[0].uv[grids.node(0, 0)];
-      const Vec2& b = grids.horizons[0].uv[grids.node(1, 1)];
-      const double cell = dist(a, b);
-      if (const double moved = std::abs(length(path.path) - length(c.path)); moved > cell) {
-        char buffer[240];
-        std::snprintf(buffer, sizeof buffer,
-                      ": fault %s ends inside the model %.4g m further than on horizon %s (more than a grid cell): "
-                      "placement shared cannot follow a tip that moves between horizons; not supported yet",
-                      name(path.fault).c_str(), moved, model.horizons[reference.at(path.fault)].name.c_str());
-        throw std::invalid_argument(where(h) + buffer);
-      }
-    }
   report.moved = 0;
   for (std::size_t h = 0; h < nh; ++h) {
     HorizonGrid& g = out.horizons[h];
     HorizonMatcher matcher(out, g, settings, report, where(h));
     for (const auto& path : unfolded.horizons[h].fault_paths) {
       const Chain& c = chains.at(path.fault);
-      matcher.place(c.nodes, c.fraction, oriented_like(path.path, c.path));
-      matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+      if (!path.ends_inside) {
+        const Polyline2 own = oriented_like(path.path, c.path);
+        // Each end stays on its side of the box: a border node cannot pass a corner.
+        for (const auto& [node, end] :
+             {std::pair{c.nodes.front(), own.points.front()}, std::pair{c.nodes.back(), own.points.back()}}) {
+          const int from = side_of(grids, node);
+          const std::size_t near = nearest_border_node(grids, grids.horizons[h], end);
+          if (near != node && (grids.horizons[h].flags[near] & kCorner))
+            throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
+                                        " meets the box at a corner here: placement shared cannot move a grid node "
+                                        "onto a corner; not supported yet (try other cells, or placement: "
+                                        "per_horizon)");
+          const int to = side_of(grids, near);
+          if (from >= 0 && to >= 0 && from != to)
+            throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " reaches the " + kSides[to] +
+                                        " side of the box here but the " + kSides[from] + " side on horizon " +
+                                        model.horizons[reference.at(path.fault)].name +
+                                        ": placement shared cannot follow it round a corner; not supported yet "
+                                        "(try other cells, or placement: per_horizon)");
+        }
+        matcher.place(c.nodes, c.fraction, own);
+        matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+        continue;
+      }
+      // The part of the chain this horizon's shorter trace reaches, at the same distances from the border.
+      const double scale = length(c.path) > 0 ? length(path.path) / length(c.path) : 1.0;
+      std::vector<std::size_t> nodes;
+      std::vector<double> fraction;
+      for (std::size_t k = 0; k < c.nodes.size() && c.fraction[k] <= scale * (1 + 1e-12); ++k) {
+        nodes.push_back(c.nodes[k]);
+        fraction.push_back(scale > 0 ? std::min(1.0, c.fraction[k] / scale) : 0.0);
+      }
+      if (nodes.size() < 2) continue;  // the fault barely enters this horizon: too short for the grid
+      matcher.place(nodes, fraction, path.path);
+      matcher.wall(nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
     }
     follow_moved_nodes(out, grids.horizons[h], g, where(h));
   }
