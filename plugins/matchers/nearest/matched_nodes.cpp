@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -332,7 +333,15 @@ Polyline2 oriented_like(const Polyline2& path, const Polyline2& reference) {
 // The grid follows its moved nodes: border nodes re-spaced between the fixed
 // ones along each side, interior nodes by the discrete harmonic extension
 // (5-point Laplacian) of the fixed nodes' displacement.
-void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where) {
+// The factorised grid Laplacian of the last horizon: horizons whose fixed nodes are the same
+// (every fault across every horizon) share it.
+struct FollowSolver {
+  std::vector<std::int64_t> unknown;  // per node: its unknown, or -1 when fixed
+  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt;
+};
+
+void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where,
+                        FollowSolver& cache) {
   const std::uint32_t ni = grids.ni, nj = grids.nj;
   // The border counter-clockwise from SW.
   std::vector<std::size_t> loop;
@@ -385,25 +394,31 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
   for (std::size_t v = 0; v < n; ++v)
     if (!(g.flags[v] & (kBorder | kFaultPath))) unknown[v] = count++;
   if (count > 0) {
+    const bool reuse = cache.ldlt && cache.unknown == unknown;
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 2);
     for (std::uint32_t j = 1; j + 1 < nj; ++j)
       for (std::uint32_t i = 1; i + 1 < ni; ++i) {
         const std::size_t v = grids.node(i, j);
         if (unknown[v] < 0) continue;
-        entries.emplace_back(unknown[v], unknown[v], 4.0);
+        if (!reuse) entries.emplace_back(unknown[v], unknown[v], 4.0);
         for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni}) {
-          if (unknown[w] >= 0)
-            entries.emplace_back(unknown[v], unknown[w], -1.0);
-          else
+          if (unknown[w] >= 0) {
+            if (!reuse) entries.emplace_back(unknown[v], unknown[w], -1.0);
+          } else {
             for (int d = 0; d < 2; ++d) rhs(unknown[v], d) += g.uv[w][d] - coons.uv[w][d];
+          }
         }
       }
-    Eigen::SparseMatrix<double> a(count, count);
-    a.setFromTriplets(entries.begin(), entries.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-    if (solver.info() != Eigen::Success) throw std::runtime_error(where + ": the grid-follow system is singular");
-    const Eigen::MatrixXd x = solver.solve(rhs);
+    if (!reuse) {
+      Eigen::SparseMatrix<double> a(count, count);
+      a.setFromTriplets(entries.begin(), entries.end());
+      cache.ldlt = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(a);
+      cache.unknown = unknown;
+      if (cache.ldlt->info() != Eigen::Success)
+        throw std::runtime_error(where + ": the grid-follow system is singular");
+    }
+    const Eigen::MatrixXd x = cache.ldlt->solve(rhs);
     for (std::size_t v = 0; v < n; ++v)
       if (unknown[v] >= 0) g.uv[v] = {coons.uv[v][0] + x(unknown[v], 0), coons.uv[v][1] + x(unknown[v], 1)};
   }
@@ -495,6 +510,7 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
     }
   }
   report.moved = 0;
+  FollowSolver solver;
   for (std::size_t h = 0; h < nh; ++h) {
     HorizonGrid& g = out.horizons[h];
     HorizonMatcher matcher(out, g, settings, report, where(h));
@@ -536,7 +552,7 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
       matcher.place(nodes, fraction, path.path);
       matcher.wall(nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
     }
-    follow_moved_nodes(out, grids.horizons[h], g, where(h));
+    follow_moved_nodes(out, grids.horizons[h], g, where(h), solver);
   }
   return out;
 }

@@ -1,0 +1,53 @@
+// The constrained-grid chain, stage by stage (unfold, grid, match, map, assemble), on a
+// synthetic basin of 10 horizons and two faults: cells grow 4x from one size to the next, so
+// the ratio of times shows how the mesher scales. The model is built once, outside the timing.
+#include "barycentric_map.hpp"
+#include "column_assembly.hpp"
+#include "coons_grid.hpp"
+#include "harmonic_unfolding.hpp"
+#include "matched_nodes.hpp"
+#include "synthetic_basin.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+namespace basinmesh {
+namespace {
+
+std::shared_ptr<const BasinModel> ten_horizons() {
+  static const std::shared_ptr<const BasinModel> model = [] {
+    SyntheticBasinSpec spec;
+    spec.thicknesses = {120, 100, 140, 90, 110, 130, 100, 120, 90};
+    spec.faults = {{3500, 3000, 10, 60, 50}, {7000, 3000, 190, 90, 40}};
+    return std::shared_ptr<const BasinModel>(new BasinModel(make_synthetic_basin(spec)));
+  }();
+  return model;
+}
+
+void BM_Mesh(benchmark::State& state) {
+  const auto model = ten_horizons();
+  const auto cells = static_cast<std::uint32_t>(state.range(0));
+  std::size_t hexahedra = 0, total = 0;
+  for (auto _ : state) {
+    const auto unfolded = std::make_shared<const UnfoldedModel>(unfolding::unfold_harmonic(model, {}));
+    const GridStack grids = gridding::coons_grids(unfolded, {cells, cells});
+    matching::MatchReport matched;
+    const GridStack on_faults = matching::match_fault_paths(grids, {}, matched);
+    mapping::MapReport mapped;
+    const GridStack in_3d = mapping::map_to_3d(on_faults, {}, mapped);
+    assembly::AssemblyReport assembled;
+    const VolumeMesh mesh = assembly::assemble_columns(in_3d, {}, assembled);
+    hexahedra = assembled.hexahedra;
+    total = mesh.cell_count();
+    benchmark::DoNotOptimize(total);
+  }
+  state.counters["cells"] = static_cast<double>(total);
+  state.counters["hexahedra"] = static_cast<double>(hexahedra);
+  state.counters["cells_per_s"] =
+      benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Mesh)->ArgName("cells_per_side")->Arg(125)->Arg(250)->Arg(500)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+}  // namespace basinmesh
