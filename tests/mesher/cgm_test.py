@@ -144,6 +144,59 @@ class Mesher(unittest.TestCase):
         self.assertGreaterEqual(report["hex_fraction_by_count"], 0.75)
         self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.90)
 
+    def test_modelA2_every_node_lies_on_its_horizon(self):
+        """Each hexahedron's top corners on its upper horizon, bottom corners on its lower one (so it lies
+        between its two horizons), within 1e-6 of the model's size: distances to the model's own
+        triangles, found by VTK's cell locator."""
+        import numpy as np
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+
+        model = self.ringmesh("modelA2")
+        out, surfaces = self.tmp / "a2.vtu", self.tmp / "a2.vtp"
+        for args in (["mesh", str(model), str(out)], ["convert", str(model), str(surfaces)]):
+            r = subprocess.run([BIN, *args], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+        mesh = mesh_checker.read_vtu(str(out))
+        layer = mesh.cell_data["layer"].astype(int)
+        on = {}  # horizon -> point ids
+        # Hexahedra only: the wedges that fault cells are cut into lie sideways.
+        for vtk_type, lower, upper in ((12, range(0, 4), range(4, 8)),):
+            ids = np.nonzero(mesh.types == vtk_type)[0]
+            width = 8 if vtk_type == 12 else 6
+            conn = np.stack([mesh.connectivity[mesh.offsets[c]:mesh.offsets[c] + width] for c in ids])
+            for corners, shift in ((lower, 1), (upper, 0)):
+                for k in np.unique(layer[ids]):
+                    rows = conn[layer[ids] == k]
+                    on.setdefault(int(k) + shift, set()).update(rows[:, list(corners)].ravel().tolist())
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(str(surfaces))
+        reader.Update()
+        polys = reader.GetOutput()
+        surface = vtk_to_numpy(polys.GetCellData().GetArray("surface"))
+        diagonal = float(np.linalg.norm(mesh.points.max(axis=0) - mesh.points.min(axis=0)))
+        worst = 0.0
+        for horizon, points in sorted(on.items()):
+            keep = vtk.vtkIdList()
+            for c in np.nonzero(surface == horizon)[0]:
+                keep.InsertNextId(int(c))
+            piece = vtk.vtkPolyData()
+            piece.SetPoints(polys.GetPoints())
+            piece.Allocate(keep.GetNumberOfIds())
+            for c in range(keep.GetNumberOfIds()):
+                cell = polys.GetCell(keep.GetId(c))
+                if cell.GetCellType() == vtk.VTK_TRIANGLE:  # the border lines carry a surface index too
+                    piece.InsertNextCell(cell.GetCellType(), cell.GetPointIds())
+            locator = vtk.vtkCellLocator()
+            locator.SetDataSet(piece)
+            locator.BuildLocator()
+            closest, cell_id, sub_id, d2 = [0.0, 0.0, 0.0], vtk.reference(0), vtk.reference(0), vtk.reference(0.0)
+            for p in points:
+                locator.FindClosestPoint(mesh.points[p].tolist(), closest, cell_id, sub_id, d2)
+                worst = max(worst, float(d2) ** 0.5)
+        self.assertEqual(sorted(on), list(range(5)))
+        self.assertLessEqual(worst / diagonal, 1e-6, f"a node lies {worst} m off its horizon")
+
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
             # At 100 x 100 F2's trace moves 3 km along the south side between horizons: too far to follow.
