@@ -22,4 +22,6 @@ stages:
   match:    { type: matchers.nearest,    in: { grids: grid.grids } }
   map:      { type: mappers.barycentric, in: { grids: match.grids } }
   assemble: { type: assemblers.columns,  in: { grids: map.grids } }
-  write:    { type: writers.vtu,         in: { mesh: assemble.mesh },  params: { path: sample-basin.vtu } }
+  quality:  { type: analyzers.quality,   in: { mesh: assemble.mesh, grids: map.grids } }
+  report:   { type: writers.quality,     in: { report: quality.report }, params: { path: sample-basin.quality.json } }
+  write:    { type: writers.vtu,         in: { mesh: quality.mesh },   params: { path: sample-basin.vtu } }

@@ -197,6 +197,41 @@ class Mesher(unittest.TestCase):
         self.assertEqual(sorted(on), list(range(5)))
         self.assertLessEqual(worst / diagonal, 1e-6, f"a node lies {worst} m off its horizon")
 
+    def test_quality_report_agrees_with_the_checker(self):
+        """analyzers.quality's counts, fractions and hexahedron Jacobians against the independent checker;
+        a flat, unfaulted box gives perfect grids (orthogonality 1, vertical columns)."""
+        import json
+
+        out, report = self.tmp / "box.vtu", self.tmp / "box.json"
+        text = synthetic(out, [], (200, 300), fold=0, cells=(20, 12))
+        text = text.replace("in: {{ mesh: assemble.mesh }}".replace("{{", "{").replace("}}", "}"),
+                            "in: { mesh: quality.mesh }")
+        text += ("  quality: { type: analyzers.quality, in: { mesh: assemble.mesh, grids: map.grids } }\n"
+                 f"  report: {{ type: writers.quality, in: {{ report: quality.report }}, params: {{ path: {report} }} }}\n")
+        r = self.run_text(text)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        q = json.loads(report.read_text())
+        metrics = {m["name"]: m for m in q["metrics"]}
+        self.assertEqual(q["scalars"]["cells"], 20 * 12 * 2)
+        self.assertEqual(q["scalars"]["inverted_cells"], 0)
+        self.assertAlmostEqual(q["scalars"]["volume"], 1e4 * 6e3 * 500, delta=1e-3)
+        for name in ("scaled_jacobian.hexahedron", "orthogonality"):
+            self.assertAlmostEqual(metrics[name]["min"], 1.0, delta=1e-12, msg=name)
+        for name in ("column_tilt", "xy_angle_deviation", "face_non_orthogonality"):
+            self.assertLess(metrics[name]["max"], 1e-6, name)
+        self.assertEqual(sum(metrics["scaled_jacobian.hexahedron"]["histogram"]["counts"]), 480)
+        # On modelA2, the same numbers as the independent checker.
+        a2, a2_report = self.tmp / "a2.vtu", self.tmp / "a2.csv"
+        wf = (SOURCE / "workflows" / "cgm.yaml").read_text()
+        wf += f"  report: {{ type: writers.quality, in: {{ report: quality.report }}, params: {{ path: {a2_report} }} }}\n"
+        r = self.run_text(wf, "--set", f"read.path={self.ringmesh('modelA2')}", "--set", f"write.path={a2}")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        rows = {line.split(",")[0]: line.split(",") for line in a2_report.read_text().splitlines()[1:]}
+        checked = mesh_checker.check(str(a2))["statistics"]
+        self.assertAlmostEqual(float(rows["scaled_jacobian.hexahedron"][3]),
+                               checked["scaled_jacobian"]["hexahedron"]["min"], delta=1e-9)
+        self.assertEqual(int(rows["scaled_jacobian.hexahedron"][2]), checked["cells_by_type"]["hexahedron"])
+
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
             # At 100 x 100 F2's trace moves 3 km along the south side between horizons: too far to follow.

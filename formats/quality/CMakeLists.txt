@@ -1,0 +1,2 @@
+# writers.quality: quality reports as JSON or CSV.
+basinmesh_add_plugin(quality_report SOURCES quality_writer.cpp)

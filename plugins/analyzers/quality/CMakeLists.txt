@@ -1,0 +1,5 @@
+add_library(basinmesh_quality_core STATIC mesh_quality.cpp)
+target_include_directories(basinmesh_quality_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(basinmesh_quality_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
+
+basinmesh_add_plugin(analyzers_quality SOURCES quality_stage.cpp LIBRARIES basinmesh_quality_core)

@@ -1,0 +1,189 @@
+#include "mesh_quality.hpp"
+
+#include <basinmesh/data/cell_geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <span>
+#include <unordered_map>
+
+namespace basinmesh::quality {
+namespace {
+
+constexpr double kDegree = 180.0 / std::numbers::pi;
+
+// Faces of each cell type in VTK order, outward.
+const std::vector<std::vector<int>>& faces_of(CellType type) {
+  static const std::vector<std::vector<int>> hex{{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static const std::vector<std::vector<int>> wedge{{0, 1, 2}, {3, 5, 4}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}};
+  static const std::vector<std::vector<int>> pyramid{{0, 3, 2, 1}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  static const std::vector<std::vector<int>> tetra{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  switch (type) {
+    case CellType::hexahedron:
+      return hex;
+    case CellType::wedge:
+      return wedge;
+    case CellType::pyramid:
+      return pyramid;
+    case CellType::tetra:
+      break;
+  }
+  return tetra;
+}
+
+Vec3 point(const VolumeMesh& m, std::int64_t id) {
+  const auto o = static_cast<std::size_t>(id) * 3;
+  return {m.points[o], m.points[o + 1], m.points[o + 2]};
+}
+
+void add(QualityReport& report, std::string name, std::string unit, std::vector<double> values, double low, double high,
+         int bins) {
+  Metric m{std::move(name), std::move(unit), std::move(values), {}};
+  m.summary = QualityReport::summarize(m.values, low, high, bins);
+  report.metrics.push_back(std::move(m));
+}
+
+double angle_deviation(const Vec2& o, const Vec2& a, const Vec2& b) {
+  const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
+  const double theta = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+  return std::abs(theta * kDegree - 90.0);
+}
+
+double corner_angle(const Vec3& o, const Vec3& a, const Vec3& b) {
+  const Vec3 u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, v{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+  const Vec3 c{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return std::atan2(std::hypot(c[0], c[1], c[2]), u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
+}
+
+}  // namespace
+
+void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<double>& per_cell) {
+  const std::size_t n = mesh.cell_count();
+  per_cell.assign(n, 0.0);
+  std::map<CellType, std::vector<double>> by_type;
+  std::map<CellType, double> volume_by_type;
+  std::vector<Vec3> centre(n);
+  std::size_t inverted = 0;
+  double volume = 0;
+  std::vector<Vec3> corners(8);
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto type = static_cast<CellType>(mesh.cell_types[c]);
+    const int k = node_count(type);
+    Vec3 mid{0, 0, 0};
+    for (int q = 0; q < k; ++q) {
+      corners[static_cast<std::size_t>(q)] =
+          point(mesh, mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);
+      for (int d = 0; d < 3; ++d) mid[d] += corners[static_cast<std::size_t>(q)][d] / k;
+    }
+    centre[c] = mid;
+    const std::span<const Vec3> view(corners.data(), static_cast<std::size_t>(k));
+    const double sj = scaled_jacobian(type, view);
+    const double v = cell_volume(type, view);
+    per_cell[c] = sj;
+    by_type[type].push_back(sj);
+    volume_by_type[type] += v;
+    volume += v;
+    if (!(sj > 0) || !(v > 0)) ++inverted;
+  }
+  report.scalars["cells"] = static_cast<double>(n);
+  report.scalars["points"] = static_cast<double>(mesh.point_count());
+  report.scalars["inverted_cells"] = static_cast<double>(inverted);
+  report.scalars["volume"] = volume;
+  for (const auto& [type, values] : by_type) {
+    const std::string name(to_string(type));
+    report.scalars["cells." + name] = static_cast<double>(values.size());
+    add(report, "scaled_jacobian." + name, "", values, -1.0, 1.0, 40);
+  }
+  const double hexes =
+      by_type.count(CellType::hexahedron) ? static_cast<double>(by_type[CellType::hexahedron].size()) : 0;
+  report.scalars["hex_fraction_by_count"] = n ? hexes / static_cast<double>(n) : 0.0;
+  report.scalars["hex_fraction_by_volume"] = volume > 0 ? volume_by_type[CellType::hexahedron] / volume : 0.0;
+
+  // Face non-orthogonality: interior faces matched by their sorted nodes.
+  struct Seen {
+    std::size_t cell;
+    Vec3 normal, centre;
+  };
+  std::unordered_map<std::string, Seen> open;
+  std::vector<double> non_orthogonality;
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto type = static_cast<CellType>(mesh.cell_types[c]);
+    for (const auto& face : faces_of(type)) {
+      std::vector<std::int64_t> ids;
+      Vec3 mid{0, 0, 0}, normal{0, 0, 0};
+      for (const int q : face) ids.push_back(mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);
+      for (std::size_t q = 0; q < ids.size(); ++q) {  // Newell's normal: any planar-ish polygon
+        const Vec3 a = point(mesh, ids[q]), b = point(mesh, ids[(q + 1) % ids.size()]);
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        for (int d = 0; d < 3; ++d) mid[d] += a[d] / static_cast<double>(ids.size());
+      }
+      std::sort(ids.begin(), ids.end());
+      std::string key(reinterpret_cast<const char*>(ids.data()), ids.size() * sizeof(std::int64_t));
+      const auto it = open.find(key);
+      if (it == open.end()) {
+        open.emplace(std::move(key), Seen{c, normal, mid});
+        continue;
+      }
+      const Vec3& a = centre[it->second.cell];
+      const Vec3 d{centre[c][0] - a[0], centre[c][1] - a[1], centre[c][2] - a[2]};
+      const Vec3& nn = it->second.normal;
+      const double cosine = (d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2]) /
+                            (std::hypot(d[0], d[1], d[2]) * std::hypot(nn[0], nn[1], nn[2]));
+      non_orthogonality.push_back(std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegree);
+      open.erase(it);
+    }
+  }
+  add(report, "face_non_orthogonality", "deg", std::move(non_orthogonality), 0.0, 90.0, 18);
+}
+
+void measure_grids(const GridStack& grids, QualityReport& report) {
+  std::vector<double> orthogonality, deviation, tilt;
+  for (const auto& g : grids.horizons) {
+    if (g.xyz.size() != grids.nodes_per_horizon()) continue;
+    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+        const auto& walls = g.edge_fault[grids.node(i, j)];
+        if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;  // two triangles, not a quad
+        // The quad's corners on its own side of any fault: sectors 0, 2, 4, 6.
+        const std::array<std::pair<std::uint32_t, std::uint32_t>, 4> at{
+            {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+        std::array<Vec3, 4> p{};
+        for (int k = 0; k < 4; ++k)
+          p[k] =
+              copy_xyz(g, grids.node(at[k].first, at[k].second), node_copy(grids, g, at[k].first, at[k].second, 2 * k));
+        double q = 1, worst = 0;
+        for (int k = 0; k < 4; ++k) {
+          const double theta = corner_angle(p[k], p[(k + 1) % 4], p[(k + 3) % 4]);
+          q = std::min(q, 1.0 - std::abs(theta - std::numbers::pi / 2) / (std::numbers::pi / 2));
+          worst = std::max(worst, angle_deviation({p[k][0], p[k][1]}, {p[(k + 1) % 4][0], p[(k + 1) % 4][1]},
+                                                  {p[(k + 3) % 4][0], p[(k + 3) % 4][1]}));
+        }
+        orthogonality.push_back(q);
+        deviation.push_back(worst);
+      }
+  }
+  for (std::size_t h = 0; h + 1 < grids.horizons.size(); ++h) {
+    const HorizonGrid& top = grids.horizons[h];
+    const HorizonGrid& bottom = grids.horizons[h + 1];
+    if (top.xyz.empty() || bottom.xyz.empty()) continue;
+    for (std::uint32_t j = 0; j < grids.nj; ++j)
+      for (std::uint32_t i = 0; i < grids.ni; ++i) {
+        // One column edge per node, on the side of its first sector inside the grid.
+        const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
+        const std::size_t n = grids.node(i, j);
+        const Vec3& a = copy_xyz(top, n, node_copy(grids, top, i, j, sector));
+        const Vec3& b = copy_xyz(bottom, n, node_copy(grids, bottom, i, j, sector));
+        tilt.push_back(std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * kDegree);
+      }
+  }
+  add(report, "orthogonality", "", std::move(orthogonality), 0.0, 1.0, 20);
+  add(report, "xy_angle_deviation", "deg", std::move(deviation), 0.0, 90.0, 18);
+  add(report, "column_tilt", "deg", std::move(tilt), 0.0, 90.0, 18);
+}
+
+}  // namespace basinmesh::quality

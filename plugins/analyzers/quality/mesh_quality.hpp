@@ -1,0 +1,21 @@
+#pragma once
+// analyzers.quality: the numbers of DESIGN.md §4 for volume meshes and grid
+// stacks, per element and summarised (min, mean, P1, P5, fixed-bin histograms).
+#include <basinmesh/data/grid_stack.hpp>
+#include <basinmesh/data/quality_report.hpp>
+#include <basinmesh/data/volume_mesh.hpp>
+
+namespace basinmesh::quality {
+
+// Volume mesh: cells by type, hex fractions by count and by volume, inverted
+// cells, total volume, the scaled Jacobian per type (per cell, in
+// `scaled_jacobian`), and face non-orthogonality (the angle between the line
+// joining two cells' centres and their shared face's normal, per interior face).
+void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<double>& per_cell);
+
+// Grid stack: per quad of every horizon, orthogonality q = min over corners of
+// 1 - |θ - 90°| / 90° and the largest corner-angle deviation in plan (xy);
+// per column edge between consecutive horizons, its tilt from the vertical.
+void measure_grids(const GridStack& grids, QualityReport& report);
+
+}  // namespace basinmesh::quality
