@@ -232,6 +232,38 @@ class Mesher(unittest.TestCase):
                                checked["scaled_jacobian"]["hexahedron"]["min"], delta=1e-9)
         self.assertEqual(int(rows["scaled_jacobian.hexahedron"][2]), checked["cells_by_type"]["hexahedron"])
 
+    def test_smoothing_keeps_the_mesh_valid_and_the_solvers_agree(self):
+        """smoothers.laplacian between map and assemble on modelA2: every weighting gives a valid,
+        conforming mesh; conjugate-gradient and Gauss-Seidel solves agree with the direct one;
+        the result is the same for any thread count."""
+        import numpy as np
+
+        wf = (SOURCE / "workflows" / "cgm.yaml").read_text()
+        wf = wf.replace("in: { grids: map.grids } }\n  quality", "in: { grids: smooth.grids } }\n  quality")
+        wf = wf.replace("grids: map.grids } }\n  write", "grids: smooth.grids } }\n  write")
+        wf += "  smooth: { type: smoothers.laplacian, in: { grids: map.grids } }\n"
+        self.assertIn("assemblers.columns,   in: { grids: smooth.grids }", wf)
+        points = {}
+        for weights, solver, threads in [("uniform", "direct", "2"), ("mean_value", "direct", "2"),
+                                         ("cotangent", "direct", "2"), ("cotangent", "direct", "1"),
+                                         ("cotangent", "conjugate_gradient", "2"), ("cotangent", "gauss_seidel", "2")]:
+            out = self.tmp / f"{weights}-{solver}-{threads}" / "a2.vtu"
+            out.parent.mkdir()
+            r = self.run_text(wf, "--set", f"read.path={self.ringmesh('modelA2')}", "--set", f"write.path={out}",
+                              "--set", f"smooth.weights={weights}", "--set", f"smooth.solver={solver}",
+                              "--threads", threads)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.check(out, BOX_VOLUME, 1e-3)
+            points[(weights, solver, threads)] = out
+        same = [points[("cotangent", "direct", t)].read_bytes() for t in ("1", "2")]
+        self.assertEqual(same[0], same[1])
+        direct = mesh_checker.read_vtu(str(points[("cotangent", "direct", "2")])).points
+        # Both stop at a relative residual of 1e-8; Gauss-Seidel's error is far larger than its
+        # residual (its slow modes barely show in the residual: PITFALLS P3), hence its wider bound.
+        for solver, bound in (("conjugate_gradient", 1e-3), ("gauss_seidel", 0.05)):
+            other = mesh_checker.read_vtu(str(points[("cotangent", solver, "2")])).points
+            self.assertLess(float(np.abs(other - direct).max()), bound, solver)
+
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
             # At 100 x 100 F2's trace moves 3 km along the south side between horizons: too far to follow.

@@ -54,7 +54,8 @@ std::array<double, 3> TriangleLocator::barycentric(std::size_t t, const Vec2& p)
   return {1.0 - l1 - l2, l1, l2};
 }
 
-std::optional<Location> TriangleLocator::locate(const Vec2& p, double slack) const {
+std::optional<Location> TriangleLocator::locate(const Vec2& p, double slack,
+                                                const std::function<bool(std::size_t)>& accept) const {
   const double fi = std::floor((p[0] - x0_) / cell_);
   const double fj = std::floor((p[1] - y0_) / cell_);
   std::optional<Location> best;
@@ -65,6 +66,7 @@ std::optional<Location> TriangleLocator::locate(const Vec2& p, double slack) con
       if (i < 0 || j < 0 || i >= static_cast<double>(nx_) || j >= static_cast<double>(ny_)) continue;
       const std::size_t b = static_cast<std::size_t>(j) * nx_ + static_cast<std::size_t>(i);
       for (std::uint32_t k = start_[b]; k < start_[b + 1]; ++k) {
+        if (accept && !accept(items_[k])) continue;
         const auto l = barycentric(items_[k], p);
         const double m = std::min({l[0], l[1], l[2]});
         if (m > depth || (m == depth && best && items_[k] < best->triangle)) {

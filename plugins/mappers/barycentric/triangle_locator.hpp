@@ -3,6 +3,7 @@
 // triangles' uv boxes, about two triangles per bucket.
 #include <basinmesh/data/unfolded_model.hpp>
 
+#include <functional>
 #include <optional>
 
 namespace basinmesh::mapping {
@@ -17,7 +18,9 @@ class TriangleLocator {
   explicit TriangleLocator(const UnfoldedHorizon& horizon);
   // The triangle holding p (the one it is deepest inside), or the nearest within
   // `slack` (in barycentric units) when p sits on the border up to rounding.
-  [[nodiscard]] std::optional<Location> locate(const Vec2& p, double slack = 1e-9) const;
+  // `accept`, when given, restricts the search (to one fault block, say).
+  [[nodiscard]] std::optional<Location> locate(const Vec2& p, double slack = 1e-9,
+                                               const std::function<bool(std::size_t)>& accept = {}) const;
   [[nodiscard]] std::array<double, 3> barycentric(std::size_t triangle, const Vec2& p) const;
 
  private:
