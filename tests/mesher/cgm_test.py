@@ -264,6 +264,24 @@ class Mesher(unittest.TestCase):
             other = mesh_checker.read_vtu(str(points[("cotangent", solver, "2")])).points
             self.assertLess(float(np.abs(other - direct).max()), bound, solver)
 
+    def test_aligned_borders_and_uniform_weights_give_vertical_columns(self):
+        """workflows/cgm-optimised.yaml on modelA1 (vertical box sides, no fault): the aligner brings the
+        border columns to vertical, the uniform smoother the interior ones; validity is kept. On modelA2
+        the columns lean with the faults near them, but the mesh stays valid and conforming."""
+        import json
+
+        wf = (SOURCE / "workflows" / "cgm-optimised.yaml").read_text()
+        for name, tilt in (("modelA1", 0.05), ("modelA2", None)):
+            out, report = self.tmp / f"{name}.vtu", self.tmp / f"{name}.json"
+            text = wf + f"  report: {{ type: writers.quality, in: {{ report: quality.report }}, params: {{ path: {report} }} }}\n"
+            r = self.run_text(text, "--set", f"read.path={self.ringmesh(name)}", "--set", f"write.path={out}")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.check(out, BOX_VOLUME, 1e-3)
+            metrics = {m["name"]: m for m in json.loads(report.read_text())["metrics"]}
+            if tilt is not None:
+                self.assertLess(metrics["column_tilt"]["max"], tilt)
+                self.assertGreater(metrics["orthogonality"]["min"], 0.9)
+
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
             # At 100 x 100 F2's trace moves 3 km along the south side between horizons: too far to follow.

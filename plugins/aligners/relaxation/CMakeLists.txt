@@ -1,0 +1,5 @@
+add_library(basinmesh_align_core STATIC border_relaxation.cpp)
+target_include_directories(basinmesh_align_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(basinmesh_align_core PUBLIC basinmesh::kernel basinmesh_map_core PRIVATE basinmesh_warnings)
+
+basinmesh_add_plugin(aligners_relaxation SOURCES relaxation_stage.cpp LIBRARIES basinmesh_align_core)

@@ -1,0 +1,17 @@
+# The constrained-grid chain of cgm.yaml with the optimisation of seed 000 §1.2-1.3 before the cells
+# are built: the border columns aligned across horizons (aligners.relaxation), then every horizon's
+# interior smoothed in plan with uniform weights, so identical borders give identical plan positions.
+#   basinmesh run workflows/cgm-optimised.yaml --set read.path=model.ml --set write.path=out.vtu
+basinmesh: 1
+name: cgm-optimised
+stages:
+  read:     { type: readers.gocad,        params: { path: model.ml } }
+  unfold:   { type: unfolders.harmonic,   in: { model: read.model } }
+  grid:     { type: gridders.coons,       in: { model: unfold.model }, params: { cells: [100, 100] } }
+  match:    { type: matchers.nearest,     in: { grids: grid.grids } }
+  map:      { type: mappers.barycentric,  in: { grids: match.grids } }
+  align:    { type: aligners.relaxation,  in: { grids: map.grids } }
+  smooth:   { type: smoothers.laplacian,  in: { grids: align.grids }, params: { weights: uniform } }
+  assemble: { type: assemblers.columns,   in: { grids: smooth.grids } }
+  quality:  { type: analyzers.quality,    in: { mesh: assemble.mesh, grids: smooth.grids } }
+  write:    { type: writers.vtu,          in: { mesh: quality.mesh }, params: { path: mesh.vtu } }
