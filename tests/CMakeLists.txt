@@ -23,9 +23,10 @@ function(basinmesh_add_gtest name)
   gtest_discover_tests(test_${name} PROPERTIES ENVIRONMENT "${BASINMESH_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-# basinmesh_add_python_test(NAME SCRIPT): a check by an independent reader (Debian's python3 with VTK, meshio).
+# basinmesh_add_python_test(NAME SCRIPT [ARGS...]): a check by an independent reader (Debian's python3 with
+# VTK, meshio); ARGS go to the script (unittest's -k selects tests).
 function(basinmesh_add_python_test name script)
-  add_test(NAME py_${name} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/${script})
+  add_test(NAME py_${name} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/${script} ${ARGN})
   set_tests_properties(py_${name} PROPERTIES ENVIRONMENT "${BASINMESH_TEST_ENV}" SKIP_RETURN_CODE 77)
 endfunction()
 
