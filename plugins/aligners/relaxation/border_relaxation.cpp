@@ -28,7 +28,7 @@ std::vector<std::size_t> border_loop(const GridStack& grids) {
 // One horizon's unfolded border, by arc length from its SW corner, and the map to 3D.
 class BorderCurve {
  public:
-  explicit BorderCurve(const UnfoldedHorizon& h) : h_(h), locator_(h) {
+  explicit BorderCurve(const UnfoldedHorizon& h) : locator_(h) {
     const auto& p = h.border.points;
     const std::size_t start = h.border_corners[0];
     for (std::size_t k = 0; k <= p.size(); ++k) points_.push_back(p[(start + k) % p.size()]);
@@ -64,17 +64,10 @@ class BorderCurve {
   [[nodiscard]] std::optional<Vec3> xyz(const Vec2& uv) const {
     const auto where = locator_.locate(uv, 1e-6);
     if (!where) return std::nullopt;
-    auto l = where->barycentric;
-    double sum = 0;
-    for (double& v : l) sum += v = std::max(v, 0.0);
-    Vec3 x{0, 0, 0};
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < 3; ++c) x[c] += l[k] / sum * h_.xyz[h_.triangle_xyz[where->triangle][k]][c];
-    return x;
+    return locator_.position(where->triangle, uv);
   }
 
  private:
-  const UnfoldedHorizon& h_;
   mapping::TriangleLocator locator_;
   std::vector<Vec2> points_;
   std::vector<double> s_;

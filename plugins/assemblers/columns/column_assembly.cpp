@@ -256,7 +256,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   const WeldReport weld = weld_crossing_lips(cells, pillars, settings.weld_tolerance * layer, mesh);
   report.welded = weld.pairs;
   report.largest_weld = weld.largest_move;
-  const ConformityReport conformity = emit_cells(cells, pillars, nh, mesh);
+  const ConformityReport conformity = emit_cells(cells, pillars, mesh);
   remove_unused_points(mesh);
   report.hexahedra = conformity.hexahedra;
   report.wedges = conformity.wedges;

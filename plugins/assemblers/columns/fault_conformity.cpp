@@ -93,10 +93,27 @@ class Emitter {
 
 }  // namespace
 
+std::map<WallKey, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& cells) {
+  std::map<WallKey, std::vector<Rung>> out;
+  for (const ColumnCell& c : cells)
+    for (int e = 0; e < c.corners; ++e) {
+      if (c.side_fault[e] < 0) continue;
+      const int f = (e + 1) % c.corners;
+      const bool forward = c.node[e] < c.node[f];
+      auto& list = out[{std::min(c.node[e], c.node[f]), std::max(c.node[e], c.node[f])}];
+      list.push_back(forward ? Rung{c.up[e], c.up[f]} : Rung{c.up[f], c.up[e]});
+      list.push_back(forward ? Rung{c.down[e], c.down[f]} : Rung{c.down[f], c.down[e]});
+    }
+  for (auto& [key, list] : out) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return out;
+}
+
 ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
                             const std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars,
-                            std::size_t horizons, VolumeMesh& mesh) {
-  (void)horizons;
+                            VolumeMesh& mesh) {
   Emitter out(mesh);
   // Every pillar's points from the top down.
   std::unordered_map<std::size_t, std::vector<std::int64_t>> sorted;
@@ -121,21 +138,9 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
   // The rungs of every fault wall: each adjacent cell's top and bottom edges on it (horizon lips),
   // from the wall's smaller grid node to its larger one, sorted from the top down. Where a
   // fault ends inside the model two rungs may share an end.
-  using Rung = std::pair<std::int64_t, std::int64_t>;
-  auto wall_key = [](std::size_t a, std::size_t b) { return std::pair{std::min(a, b), std::max(a, b)}; };
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<Rung>> wall_rungs;
-  for (const ColumnCell& c : cells)
-    for (int e = 0; e < c.corners; ++e) {
-      if (c.side_fault[e] < 0) continue;
-      const int f = (e + 1) % c.corners;
-      const bool forward = c.node[e] < c.node[f];
-      auto& list = wall_rungs[wall_key(c.node[e], c.node[f])];
-      list.push_back(forward ? Rung{c.up[e], c.up[f]} : Rung{c.up[f], c.up[e]});
-      list.push_back(forward ? Rung{c.down[e], c.down[f]} : Rung{c.down[f], c.down[e]});
-    }
-  for (auto& [key, list] : wall_rungs) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+  auto wall_key = [](std::size_t a, std::size_t b) { return WallKey{std::min(a, b), std::max(a, b)}; };
+  auto rungs = wall_rungs(cells);
+  for (auto& [key, list] : rungs) {
     std::sort(list.begin(), list.end(), [&](const Rung& a, const Rung& b) {
       if (out.z(a.first) != out.z(b.first)) return out.z(a.first) > out.z(b.first);
       if (out.z(a.second) != out.z(b.second)) return out.z(a.second) > out.z(b.second);
@@ -156,7 +161,7 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
   auto fault_pieces = [&](const ColumnCell& c, int e) {
     const int f = (e + 1) % c.corners;
     const bool forward = c.node[e] < c.node[f];
-    const auto& list = wall_rungs.at(wall_key(c.node[e], c.node[f]));
+    const auto& list = rungs.at(wall_key(c.node[e], c.node[f]));
     auto index = [&](std::int64_t a, std::int64_t b) {
       const Rung r = forward ? Rung{a, b} : Rung{b, a};
       return static_cast<std::size_t>(std::find(list.begin(), list.end(), r) - list.begin());

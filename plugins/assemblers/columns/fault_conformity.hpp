@@ -11,6 +11,7 @@
 #include <basinmesh/data/volume_mesh.hpp>
 
 #include <array>
+#include <map>
 #include <unordered_map>
 
 namespace basinmesh::assembly {
@@ -32,12 +33,19 @@ struct ConformityReport {
   std::size_t fault_faces = 0;
 };
 
+// A lip across a fault wall: point ids at the wall's smaller and at its larger grid node.
+using Rung = std::pair<std::int64_t, std::int64_t>;
+using WallKey = std::pair<std::size_t, std::size_t>;  // the wall's two grid nodes, smaller first
+
+// Every fault wall's rungs: the top and bottom edges of the cells beside it, each once.
+std::map<WallKey, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& cells);
+
 // Appends every cell to the mesh (with cell arrays layer and block) and the
 // tagged faces (horizon k+1 below each cell, horizon 0 above layer 0, sides).
 // pillars: for each split grid node, every point id of its copies.
 // Throws std::invalid_argument where the lips of the two sides cross between pillars.
 ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
                             const std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars,
-                            std::size_t horizons, VolumeMesh& mesh);
+                            VolumeMesh& mesh);
 
 }  // namespace basinmesh::assembly

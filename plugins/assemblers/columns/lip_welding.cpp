@@ -7,30 +7,6 @@
 #include <stdexcept>
 
 namespace basinmesh::assembly {
-namespace {
-
-using Rung = std::pair<std::int64_t, std::int64_t>;  // a lip between a wall's smaller and larger grid node
-
-// Every wall's rungs: the top and bottom edges of the cells beside it.
-std::map<std::pair<std::size_t, std::size_t>, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& cells) {
-  std::map<std::pair<std::size_t, std::size_t>, std::vector<Rung>> out;
-  for (const ColumnCell& c : cells)
-    for (int e = 0; e < c.corners; ++e) {
-      if (c.side_fault[e] < 0) continue;
-      const int f = (e + 1) % c.corners;
-      const bool forward = c.node[e] < c.node[f];
-      auto& list = out[{std::min(c.node[e], c.node[f]), std::max(c.node[e], c.node[f])}];
-      list.push_back(forward ? Rung{c.up[e], c.up[f]} : Rung{c.up[f], c.up[e]});
-      list.push_back(forward ? Rung{c.down[e], c.down[f]} : Rung{c.down[f], c.down[e]});
-    }
-  for (auto& [key, list] : out) {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return out;
-}
-
-}  // namespace
 
 WeldReport weld_crossing_lips(std::vector<ColumnCell>& cells,
                               std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars, double tolerance,

@@ -19,16 +19,6 @@ constexpr std::array<std::array<int, 2>, 8> kDirection{
 // A node's sectors step into a side only by a hair: far below any triangle, far above rounding.
 constexpr double kNudge = 1e-7;
 
-Vec3 evaluate(const UnfoldedHorizon& h, const TriangleLocator& locator, std::size_t t, const Vec2& p) {
-  auto l = locator.barycentric(t, p);
-  double sum = 0;
-  for (double& v : l) sum += v = std::max(v, 0.0);
-  Vec3 x{0, 0, 0};
-  for (int k = 0; k < 3; ++k)
-    for (int c = 0; c < 3; ++c) x[c] += l[k] / sum * h.xyz[h.triangle_xyz[t][k]][c];
-  return x;
-}
-
 }  // namespace
 
 namespace {
@@ -45,7 +35,7 @@ std::optional<std::pair<Vec3, std::int32_t>> on_side(const UnfoldedHorizon& h, c
                                                      const Vec2& p, const Vec2& step) {
   const auto where = locator.locate({p[0] + step[0], p[1] + step[1]}, 1e-6);
   if (!where) return std::nullopt;
-  return std::pair{evaluate(h, locator, where->triangle, p), h.triangle_block[where->triangle]};
+  return std::pair{locator.position(where->triangle, p), h.triangle_block[where->triangle]};
 }
 
 double distance_to_line(const Vec3& p, const Vec3& c, const Vec3& d) {

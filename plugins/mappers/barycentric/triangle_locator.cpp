@@ -54,6 +54,16 @@ std::array<double, 3> TriangleLocator::barycentric(std::size_t t, const Vec2& p)
   return {1.0 - l1 - l2, l1, l2};
 }
 
+Vec3 TriangleLocator::position(std::size_t t, const Vec2& p) const {
+  auto l = barycentric(t, p);
+  double sum = 0;
+  for (double& v : l) sum += v = std::max(v, 0.0);
+  Vec3 x{0, 0, 0};
+  for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c) x[c] += l[k] / sum * h_.xyz[h_.triangle_xyz[t][k]][c];
+  return x;
+}
+
 std::optional<Location> TriangleLocator::locate(const Vec2& p, double slack,
                                                 const std::function<bool(std::size_t)>& accept) const {
   const double fi = std::floor((p[0] - x0_) / cell_);

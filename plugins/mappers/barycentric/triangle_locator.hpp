@@ -22,6 +22,8 @@ class TriangleLocator {
   [[nodiscard]] std::optional<Location> locate(const Vec2& p, double slack = 1e-9,
                                                const std::function<bool(std::size_t)>& accept = {}) const;
   [[nodiscard]] std::array<double, 3> barycentric(std::size_t triangle, const Vec2& p) const;
+  // The 3D point of p in that triangle's own corners (barycentric weights clamped to the triangle).
+  [[nodiscard]] Vec3 position(std::size_t triangle, const Vec2& p) const;
 
  private:
   const UnfoldedHorizon& h_;
