@@ -17,6 +17,7 @@ add_library(basinmesh_kernel SHARED
   src/suggest.cpp
   src/validator.cpp
   src/workflow.cpp
+  src/workflow_edits.cpp
 )
 add_library(basinmesh::kernel ALIAS basinmesh_kernel)
 set_target_properties(basinmesh_kernel PROPERTIES OUTPUT_NAME basinmesh EXPORT_NAME kernel

@@ -9,6 +9,7 @@
 #include <basinmesh/json_writer.hpp>
 #include <basinmesh/session.hpp>
 #include <basinmesh/validator.hpp>
+#include <basinmesh/workflow_edits.hpp>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 
@@ -33,10 +34,29 @@ void print_skipped(const Session& session) {
   for (const auto& line : session.skipped()) std::cerr << "basinmesh: " << line << "\n";
 }
 
-std::optional<Plan> load(const Session& session, const Workflow& wf_in, const std::vector<std::string>& sets,
-                         Diagnostics& diags) {
+// --set, --vary and --skip, as given.
+struct Edits {
+  std::vector<std::string> sets, varies, skips;
+};
+
+std::vector<std::string> strings_of(const po::variables_map& vars, const char* name) {
+  return vars.count(name) ? vars[name].as<std::vector<std::string>>() : std::vector<std::string>{};
+}
+
+Edits edits_of(const po::variables_map& vars) {
+  return {strings_of(vars, "set"), strings_of(vars, "vary"), strings_of(vars, "skip")};
+}
+
+// Parameters set first, then variations declared, stages skipped, variations expanded: a
+// skipped stage is never cloned, and a varied one may carry a --set of its own.
+std::optional<Plan> load(const Session& session, const Workflow& wf_in, const Edits& edits, Diagnostics& diags) {
   Workflow wf = wf_in;
-  for (std::size_t i = 0; i < sets.size(); ++i) apply_override(wf, sets[i], static_cast<int>(i) + 1, diags);
+  for (std::size_t i = 0; i < edits.sets.size(); ++i) apply_override(wf, edits.sets[i], static_cast<int>(i) + 1, diags);
+  for (std::size_t i = 0; i < edits.varies.size(); ++i)
+    add_variation(wf, edits.varies[i], static_cast<int>(i) + 1, diags);
+  for (std::size_t i = 0; i < edits.skips.size(); ++i)
+    skip_stage(wf, session.registry(), edits.skips[i], static_cast<int>(i) + 1, diags);
+  expand_variations(wf, session.registry(), diags);
   return validate(wf, session.registry(), diags);
 }
 
@@ -86,19 +106,19 @@ po::options_description run_options(const std::string& title) {
   po::options_description options(title);
   options.add_options()("set", po::value<std::vector<std::string>>()->composing(),
                         "override a parameter: stage.param=value (repeatable)")(
+      "vary", po::value<std::vector<std::string>>()->composing(),
+      "run one branch per value: stage.param=a,b,c (repeatable; list ports gather the branches)")(
+      "skip", po::value<std::vector<std::string>>()->composing(),
+      "run without STAGE: its consumers read its input (same data type; repeatable)")(
       "threads", po::value<int>()->default_value(0), "stages run at once (0: one per core)")(
       "report", po::value<std::string>(), "write a JSON run report to FILE")("quiet,q", "print only problems");
   return options;
 }
 
-std::vector<std::string> sets_of(const po::variables_map& vars) {
-  return vars.count("set") ? vars["set"].as<std::vector<std::string>>() : std::vector<std::string>{};
-}
-
 int run_parsed_workflow(const Workflow& wf, Diagnostics& diags, const po::variables_map& vars) {
   Session session;
   print_skipped(session);
-  auto plan = load(session, wf, sets_of(vars), diags);
+  auto plan = load(session, wf, edits_of(vars), diags);
   std::cerr << diags.to_text();
   if (!plan) return kUsage;
   return execute_plan(*plan, vars["threads"].as<int>(), vars.count("report") ? vars["report"].as<std::string>() : "",
@@ -112,8 +132,10 @@ int run_command(const Args& args) {
   options.add_options()("workflow", po::value<std::string>()->required(), "the workflow file (YAML)");
   po::positional_options_description positional;
   positional.add("workflow", 1);
-  auto parsed =
-      parse(args, "run", "WORKFLOW [--set stage.param=value]... [--threads N] [--report FILE]", options, positional);
+  auto parsed = parse(args, "run",
+                      "WORKFLOW [--set stage.param=value]... [--vary stage.param=a,b]... [--skip STAGE]... [--threads "
+                      "N] [--report FILE]",
+                      options, positional);
   if (parsed.exit_code) return *parsed.exit_code;
   Diagnostics diags;
   const Workflow wf = parse_workflow(parsed.vars["workflow"].as<std::string>(), diags);
@@ -124,17 +146,20 @@ int validate_command(const Args& args) {
   po::options_description options("validate options");
   options.add_options()("workflow", po::value<std::string>()->required(), "the workflow file (YAML)")(
       "set", po::value<std::vector<std::string>>()->composing(), "override a parameter: stage.param=value")(
+      "vary", po::value<std::vector<std::string>>()->composing(), "one branch per value: stage.param=a,b,c")(
+      "skip", po::value<std::vector<std::string>>()->composing(), "without STAGE (its input passes through)")(
       "json", "machine-readable diagnostics");
   po::positional_options_description positional;
   positional.add("workflow", 1);
-  auto parsed = parse(args, "validate", "WORKFLOW [--set stage.param=value]... [--json]", options, positional);
+  auto parsed = parse(args, "validate", "WORKFLOW [--set stage.param=value]... [--vary ...] [--skip STAGE]... [--json]",
+                      options, positional);
   if (parsed.exit_code) return *parsed.exit_code;
   Session session;
   print_skipped(session);
   Diagnostics diags;
   const auto file = parsed.vars["workflow"].as<std::string>();
   const Workflow wf = parse_workflow(file, diags);
-  const auto plan = load(session, wf, sets_of(parsed.vars), diags);
+  const auto plan = load(session, wf, edits_of(parsed.vars), diags);
   if (parsed.vars.count("json")) {
     std::cout << diags.to_json();
   } else {
@@ -219,7 +244,7 @@ int convert_command(const Args& args) {
                            " }, params: { path: " + yaml_quote(out.string()) + " } }\n";
   Diagnostics diags;
   const Workflow wf = parse_workflow_text(text, std::filesystem::current_path() / "convert.yaml", "convert", diags);
-  auto plan = load(session, wf, sets_of(parsed.vars), diags);
+  auto plan = load(session, wf, edits_of(parsed.vars), diags);
   std::cerr << diags.to_text();
   if (!plan) return kUsage;
   return execute_plan(*plan, parsed.vars["threads"].as<int>(),
@@ -244,12 +269,12 @@ int mesh_command(const Args& args) {
   Diagnostics diags;
   const Workflow wf = parse_workflow(cgm, diags);
   // IN and OUT are command-line paths: they resolve against the working folder.
-  auto sets = sets_of(parsed.vars);
-  sets.insert(sets.begin(), {"read.path=" + yaml_quote(parsed.vars["in"].as<std::string>()),
-                             "write.path=" + yaml_quote(parsed.vars["out"].as<std::string>())});
+  auto edits = edits_of(parsed.vars);
+  edits.sets.insert(edits.sets.begin(), {"read.path=" + yaml_quote(parsed.vars["in"].as<std::string>()),
+                                         "write.path=" + yaml_quote(parsed.vars["out"].as<std::string>())});
   Session session;
   print_skipped(session);
-  auto plan = load(session, wf, sets, diags);
+  auto plan = load(session, wf, edits, diags);
   std::cerr << diags.to_text();
   if (!plan) return kUsage;
   return execute_plan(*plan, parsed.vars["threads"].as<int>(),

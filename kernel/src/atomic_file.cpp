@@ -12,6 +12,9 @@ std::atomic<unsigned> counter{0};
 }
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+  // A missing folder is made (out/report.html in a fresh checkout); failing that, writing fails.
+  std::error_code ec;
+  if (!target_.parent_path().empty()) std::filesystem::create_directories(target_.parent_path(), ec);
   // Hidden, and unique per process and writer, so concurrent writers never collide.
   temporary_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp" + std::to_string(::getpid()) + "." +
                                         std::to_string(counter++));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -155,7 +156,7 @@ struct Parser {
       diags.error("schema-version", at(version), "unsupported workflow schema version " + kind_of(version),
                   "this basinmesh reads version " + std::to_string(kWorkflowSchemaVersion));
     }
-    static const std::vector<std::string> keys{"basinmesh", "name", "doc", "stages"};
+    static const std::vector<std::string> keys{"basinmesh", "name", "doc", "stages", "vary"};
     for (const auto& kv : root) {
       const std::string k = kv.first.Scalar();
       if (std::find(keys.begin(), keys.end(), k) == keys.end())
@@ -171,6 +172,32 @@ struct Parser {
     }
     if (stages.size() == 0) diags.error("bad-shape", at(stages), "the workflow has no stages");
     for (const auto& kv : stages) stage(kv.first, kv.second, wf);
+    if (const auto vary = root["vary"]) variations(vary, wf);
+  }
+
+  // vary: { smooth.weights: [uniform, cotangent, mean_value] }
+  void variations(const YAML::Node& node, Workflow& wf) {
+    const std::string example = "vary: { smooth.weights: [uniform, cotangent] }";
+    if (!node.IsMap()) {
+      diags.error("bad-shape", at(node), "'vary' must map stage.param to a list of values", example);
+      return;
+    }
+    for (const auto& kv : node) {
+      const std::string key = kv.first.Scalar();
+      const auto dot = key.find('.');
+      if (dot == std::string::npos || dot == 0 || dot + 1 == key.size()) {
+        diags.error("bad-shape", at(kv.first), "expected stage.param, found '" + key + "'", example);
+        continue;
+      }
+      if (!kv.second.IsSequence()) {
+        diags.error("bad-shape", at(kv.second),
+                    "the values of '" + key + "' must be a list, found " + kind_of(kv.second), example);
+        continue;
+      }
+      Variation v{key.substr(0, dot), key.substr(dot + 1), at(kv.first), {}, false};
+      for (const auto& item : kv.second) v.values.push_back(value(item));
+      wf.variations.push_back(std::move(v));
+    }
   }
 };
 
@@ -205,53 +232,93 @@ Workflow parse_workflow(const std::filesystem::path& file, Diagnostics& diagnost
   return parse_workflow_text(text.str(), std::filesystem::absolute(file), file.string(), diagnostics);
 }
 
-void apply_override(Workflow& workflow, const std::string& assignment, int index, Diagnostics& diagnostics) {
-  const std::string where = "--set";
-  const SourceLocation at{where, index, 1};
+namespace {
+
+struct Assignment {
+  std::string stage, param, value;
+};
+
+// `stage.param=value` of --set or --vary, checked for shape and for a stage of that id.
+std::optional<Assignment> split_assignment(const Workflow& workflow, const std::string& assignment,
+                                           const std::string& flag, const SourceLocation& at,
+                                           Diagnostics& diagnostics) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq) {
-    diagnostics.error("bad-override", at, "expected stage.param=value, found '" + assignment + "'",
-                      "e.g. --set grid.cells=[200,150]");
-    return;
+    diagnostics.error(
+        "bad-override", at, "expected stage.param=value, found '" + assignment + "'",
+        flag == "--set" ? "e.g. --set grid.cells=[200,150]" : "e.g. --vary smooth.weights=uniform,cotangent");
+    return std::nullopt;
   }
-  const std::string stage_id = assignment.substr(0, dot);
-  const std::string param = assignment.substr(dot + 1, eq - dot - 1);
-  WorkflowStage* stage = workflow.find(stage_id);
-  if (!stage) {
+  Assignment a{assignment.substr(0, dot), assignment.substr(dot + 1, eq - dot - 1), assignment.substr(eq + 1)};
+  if (!workflow.find(a.stage)) {
     std::vector<std::string> ids;
     for (const auto& s : workflow.stages) ids.push_back(s.id);
-    diagnostics.error("unknown-stage", at, "--set names no stage '" + stage_id + "' of this workflow",
-                      did_you_mean(stage_id, ids, "stage"));
-    return;
+    diagnostics.error("unknown-stage", at, flag + " names no stage '" + a.stage + "' of this workflow",
+                      did_you_mean(a.stage, ids, "stage"));
+    return std::nullopt;
   }
+  return a;
+}
+
+// A YAML node from the command line as a parameter value: a scalar or a list of scalars.
+RawValue command_line_value(const YAML::Node& node, const std::string& text, const SourceLocation& at) {
   RawValue value;
-  const SourceLocation value_at{where, index, static_cast<int>(eq) + 2};
-  value.where = value_at;
-  try {
-    const YAML::Node node = YAML::Load(assignment.substr(eq + 1));
-    if (node.IsSequence()) {
-      value.is_list = true;
-      for (const auto& item : node) {
-        value.items.push_back(item.IsScalar() ? item.Scalar() : "");
-        value.item_where.push_back(value_at);
-      }
-    } else {
-      value.items.push_back(node.IsScalar() ? node.Scalar() : assignment.substr(eq + 1));
-      value.item_where.push_back(value_at);
+  value.where = at;
+  if (node.IsSequence()) {
+    value.is_list = true;
+    for (const auto& item : node) {
+      value.items.push_back(item.IsScalar() ? item.Scalar() : "");
+      value.item_where.push_back(at);
     }
+  } else {
+    value.items.push_back(node.IsScalar() ? node.Scalar() : text);
+    value.item_where.push_back(at);
+  }
+  return value;
+}
+
+}  // namespace
+
+void apply_override(Workflow& workflow, const std::string& assignment, int index, Diagnostics& diagnostics) {
+  const SourceLocation at{"--set", index, 1};
+  const auto a = split_assignment(workflow, assignment, "--set", at, diagnostics);
+  if (!a) return;
+  const SourceLocation value_at{"--set", index, static_cast<int>(assignment.find('=')) + 2};
+  RawValue value;
+  try {
+    value = command_line_value(YAML::Load(a->value), a->value, value_at);
   } catch (const YAML::Exception& e) {
     diagnostics.error("yaml-syntax", value_at,
-                      "the value of --set " + stage_id + "." + param + " is not valid YAML: " + e.msg);
+                      "the value of --set " + a->stage + "." + a->param + " is not valid YAML: " + e.msg);
     return;
   }
+  WorkflowStage* stage = workflow.find(a->stage);
   for (auto& p : stage->params) {
-    if (p.name == param) {
-      p = {param, at, std::move(value), true};
+    if (p.name == a->param) {
+      p = {a->param, at, std::move(value), true};
       return;
     }
   }
-  stage->params.push_back({param, at, std::move(value), true});
+  stage->params.push_back({a->param, at, std::move(value), true});
+}
+
+void add_variation(Workflow& workflow, const std::string& assignment, int index, Diagnostics& diagnostics) {
+  const SourceLocation at{"--vary", index, 1};
+  const auto a = split_assignment(workflow, assignment, "--vary", at, diagnostics);
+  if (!a) return;
+  const SourceLocation value_at{"--vary", index, static_cast<int>(assignment.find('=')) + 2};
+  Variation variation{a->stage, a->param, at, {}, true};
+  try {
+    // a,b,c is the YAML list [a,b,c]; [50,50],[100,100] a list of lists.
+    for (const auto& item : YAML::Load("[" + a->value + "]"))
+      variation.values.push_back(command_line_value(item, a->value, value_at));
+  } catch (const YAML::Exception& e) {
+    diagnostics.error("yaml-syntax", value_at,
+                      "the values of --vary " + a->stage + "." + a->param + " are not valid YAML: " + e.msg);
+    return;
+  }
+  workflow.variations.push_back(std::move(variation));
 }
 
 }  // namespace basinmesh

@@ -1,6 +1,7 @@
 #pragma once
 // Writes a file so that a failure never leaves half of it: the data goes to a
 // temporary beside the target, which replaces the target only on commit().
+// The target's folder is created when missing.
 #include <basinmesh/export.hpp>
 
 #include <filesystem>

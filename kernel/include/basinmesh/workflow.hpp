@@ -53,11 +53,22 @@ struct WorkflowStage {
   std::vector<InputBinding> inputs;
 };
 
+// One parameter tried with several values: `vary: { smooth.weights: [uniform, cotangent] }` in the
+// file or `--vary smooth.weights=uniform,cotangent`; expand_variations() (workflow_edits.hpp) turns it
+// into one branch per value.
+struct Variation {
+  std::string stage, param;
+  SourceLocation where;
+  std::vector<RawValue> values;  // one per variant
+  bool from_command_line = false;
+};
+
 struct BASINMESH_API Workflow {
   std::filesystem::path file;  // absolute; relative paths resolve against its folder
   std::string display_name;    // as the user named it, for diagnostics
   std::string name;
   std::vector<WorkflowStage> stages;  // in file order
+  std::vector<Variation> variations;  // the file's, then the command line's
   bool syntax_ok = true;              // false: the YAML did not parse, nothing further is checked
 
   [[nodiscard]] WorkflowStage* find(const std::string& id);
@@ -74,5 +85,9 @@ BASINMESH_API Workflow parse_workflow_text(const std::string& text, const std::f
 // Applied to the workflow like the file's own parameters, and validated the same way.
 BASINMESH_API void apply_override(Workflow& workflow, const std::string& assignment, int index,
                                   Diagnostics& diagnostics);
+
+// A command-line variation `stage.param=a,b,c` (each value YAML: --vary grid.cells=[50,50],[100,100]).
+BASINMESH_API void add_variation(Workflow& workflow, const std::string& assignment, int index,
+                                 Diagnostics& diagnostics);
 
 }  // namespace basinmesh
