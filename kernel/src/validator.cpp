@@ -122,8 +122,13 @@ struct Validator {
           error("bad-value", where, what + " expects a file path, found nothing", spec.doc);
           return std::nullopt;
         }
+        // ${cwd}/ puts a shared workflow's outputs where it is run (workflows/ab-smoothing.yaml).
+        const std::string cwd = "${cwd}/";
         std::filesystem::path p(text);
-        if (p.is_relative()) p = base_for(b) / p;
+        if (text.rfind(cwd, 0) == 0)
+          p = std::filesystem::current_path() / text.substr(cwd.size());
+        else if (p.is_relative())
+          p = base_for(b) / p;
         return p.lexically_normal().string();
       }
       default:

@@ -94,6 +94,15 @@ TEST_F(Overrides, SetValuesAndResolvePathsAgainstTheWorkingFolder) {
   EXPECT_EQ(again->find("p")->params.path("path"), std::filesystem::current_path() / "b.ts");
 }
 
+TEST_F(Overrides, ACwdPathInTheFileResolvesAgainstTheWorkingFolder) {
+  Diagnostics d;
+  auto wf = workflow();
+  wf.find("p")->params.front().value.items = {"${cwd}/out/c.ts"};
+  const auto plan = validate(wf, session.registry(), d);
+  ASSERT_TRUE(plan.has_value()) << d.to_text();
+  EXPECT_EQ(plan->find("p")->params.path("path"), std::filesystem::current_path() / "out/c.ts");
+}
+
 TEST(DidYouMean, FindsNearMissesOnly) {
   const std::vector<std::string> ids{"smoothers.laplacian", "gridders.coons", "readers.gocad"};
   EXPECT_EQ(closest_match("smoothers.laplacain", ids), "smoothers.laplacian");

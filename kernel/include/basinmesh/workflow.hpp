@@ -7,6 +7,9 @@
 //   stages:
 //     read:  { type: sources.synthetic, params: { faults: 1 } }
 //     write: { type: writers.vtp, in: { model: read.model }, params: { path: out/demo.vtp } }
+//
+// Relative paths in the file resolve against the file's folder, those given on the command line
+// against the working folder; a path written ${cwd}/out.vtu always against the working folder.
 #include <basinmesh/diagnostic.hpp>
 
 #include <filesystem>

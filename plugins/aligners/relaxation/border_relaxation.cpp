@@ -89,6 +89,62 @@ std::pair<double, double> border_tilt(const GridStack& grids, const std::vector<
   return {worst, count ? sum / static_cast<double>(count) : 0.0};
 }
 
+// The arc length, between node k's neighbours (a gap kept), of the border point nearest `mean`
+// in plan: a coarse scan, then golden sections.
+double nearest_to(const BorderCurve& curve, const Vec2& mean, const std::vector<double>& s,
+                  const std::vector<double>& gap, std::size_t k) {
+  const double lo = s[k - 1] + gap[k - 1];
+  const double hi = (k + 1 < s.size() ? s[k + 1] : curve.length()) - gap[k];
+  if (!(hi > lo)) return s[k];
+  auto miss = [&](double t) {
+    const auto x = curve.xyz(curve.at(t));
+    return x ? std::hypot((*x)[0] - mean[0], (*x)[1] - mean[1]) : std::numeric_limits<double>::max();
+  };
+  double best_t = std::clamp(s[k], lo, hi), best = miss(best_t);
+  constexpr int kSamples = 8;
+  for (int q = 0; q <= kSamples; ++q)
+    if (const double t = lo + (hi - lo) * q / kSamples, e = miss(t); e < best) {
+      best = e;
+      best_t = t;
+    }
+  double x0 = std::max(lo, best_t - (hi - lo) / kSamples);
+  double x1 = std::min(hi, best_t + (hi - lo) / kSamples);
+  double m1 = x1 - 0.618034 * (x1 - x0), m2 = x0 + 0.618034 * (x1 - x0);
+  double f1 = miss(m1), f2 = miss(m2);
+  for (int it = 0; it < 24; ++it) {  // golden sections: one new evaluation each
+    if (f1 < f2) {
+      x1 = m2;
+      m2 = m1;
+      f2 = f1;
+      m1 = x1 - 0.618034 * (x1 - x0);
+      f1 = miss(m1);
+    } else {
+      x0 = m1;
+      m1 = m2;
+      f1 = f2;
+      m2 = x0 + 0.618034 * (x1 - x0);
+      f2 = miss(m2);
+    }
+  }
+  return miss(0.5 * (x0 + x1)) < best ? 0.5 * (x0 + x1) : best_t;
+}
+
+// Sum of squared plan distances of a column's nodes (at arc lengths s[h] of their horizons) to their mean.
+double column_spread(const std::vector<std::unique_ptr<BorderCurve>>& curves, const std::vector<double>& s) {
+  std::vector<Vec2> p;
+  Vec2 mean{0, 0};
+  for (std::size_t h = 0; h < curves.size(); ++h) {
+    const auto x = curves[h]->xyz(curves[h]->at(s[h]));
+    if (!x) return std::numeric_limits<double>::max();
+    p.push_back({(*x)[0], (*x)[1]});
+    mean[0] += (*x)[0] / static_cast<double>(curves.size());
+    mean[1] += (*x)[1] / static_cast<double>(curves.size());
+  }
+  double sum = 0;
+  for (const auto& q : p) sum += (q[0] - mean[0]) * (q[0] - mean[0]) + (q[1] - mean[1]) * (q[1] - mean[1]);
+  return sum;
+}
+
 }  // namespace
 
 GridStack align_borders(const GridStack& grids, const AlignSettings& settings, AlignReport& report) {
@@ -135,49 +191,32 @@ GridStack align_borders(const GridStack& grids, const AlignSettings& settings, A
         mean[k][0] += g.xyz[loop[k]][0] / static_cast<double>(nh);
         mean[k][1] += g.xyz[loop[k]][1] / static_cast<double>(nh);
       }
+    // Where each node would go: the place on its stretch of border nearest its column's mean.
+    std::vector<std::vector<double>> target = s;
+    for (std::size_t h = 0; h < nh; ++h)
+      for (std::size_t k = 0; k < loop.size(); ++k)
+        if (!fixed[k]) target[h][k] = nearest_to(*curves[h], mean[k], s[h], gap[h], k);
     double largest = 0;
     auto next_s = s;
-    for (std::size_t h = 0; h < nh; ++h) {
-      const BorderCurve& curve = *curves[h];
-      for (std::size_t k = 0; k < loop.size(); ++k) {
-        if (fixed[k]) continue;
-        const double lo = s[h][k - 1] + gap[h][k - 1];
-        const double hi = (k + 1 < loop.size() ? s[h][k + 1] : curve.length()) - gap[h][k];
-        if (!(hi > lo)) continue;
-        auto miss = [&](double t) {
-          const auto x = curve.xyz(curve.at(t));
-          return x ? std::hypot((*x)[0] - mean[k][0], (*x)[1] - mean[k][1]) : std::numeric_limits<double>::max();
-        };
-        // The place on this stretch of border nearest the column's mean, then a step q towards it.
-        double best_t = std::clamp(s[h][k], lo, hi), best = miss(best_t);
-        constexpr int kSamples = 8;
-        for (int q = 0; q <= kSamples; ++q)
-          if (const double t = lo + (hi - lo) * q / kSamples, e = miss(t); e < best) {
-            best = e;
-            best_t = t;
+    for (std::size_t k = 0; k < loop.size(); ++k) {
+      if (fixed[k]) continue;
+      double q = settings.step;
+      if (settings.rule == StepRule::dichotomy) {
+        // The paper's variable step: the whole way first, halved until the column's spread
+        // about its own new mean shrinks (it cannot grow: q -> 0 keeps it).
+        std::vector<double> column(nh), trial(nh);
+        for (std::size_t h = 0; h < nh; ++h) column[h] = s[h][k];
+        const double before = column_spread(curves, column);
+        for (q = 1.0;; q *= 0.5) {
+          if (q < 1.0 / 1024) {
+            q = 0;
+            break;
           }
-        double x0 = std::max(lo, best_t - (hi - lo) / kSamples);
-        double x1 = std::min(hi, best_t + (hi - lo) / kSamples);
-        double m1 = x1 - 0.618034 * (x1 - x0), m2 = x0 + 0.618034 * (x1 - x0);
-        double f1 = miss(m1), f2 = miss(m2);
-        for (int it = 0; it < 24; ++it) {  // golden sections: one new evaluation each
-          if (f1 < f2) {
-            x1 = m2;
-            m2 = m1;
-            f2 = f1;
-            m1 = x1 - 0.618034 * (x1 - x0);
-            f1 = miss(m1);
-          } else {
-            x0 = m1;
-            m1 = m2;
-            f1 = f2;
-            m2 = x0 + 0.618034 * (x1 - x0);
-            f2 = miss(m2);
-          }
+          for (std::size_t h = 0; h < nh; ++h) trial[h] = column[h] + q * (target[h][k] - column[h]);
+          if (column_spread(curves, trial) < before) break;
         }
-        const double target = miss(0.5 * (x0 + x1)) < best ? 0.5 * (x0 + x1) : best_t;
-        next_s[h][k] = s[h][k] + settings.step * (target - s[h][k]);
       }
+      for (std::size_t h = 0; h < nh; ++h) next_s[h][k] = s[h][k] + q * (target[h][k] - s[h][k]);
     }
     for (std::size_t h = 0; h < nh; ++h) {
       HorizonGrid& g = out.horizons[h];

@@ -8,8 +8,13 @@
 
 namespace basinmesh::alignment {
 
+// constant: the paper's fixed q; dichotomy: the variable step its conclusion proposes, per column
+// the whole way halved until the column's spread shrinks.
+enum class StepRule { constant, dichotomy };
+
 struct AlignSettings {
-  double step = 0.5;        // q: the fraction of the way to the column's mean taken per iteration
+  StepRule rule = StepRule::constant;
+  double step = 0.5;        // q: the fraction of the way to the column's mean taken per iteration (constant)
   double tolerance = 1e-3;  // stop when no node moves more than this fraction of a cell
   int max_iterations = 200;
 };

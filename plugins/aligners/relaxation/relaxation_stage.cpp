@@ -22,7 +22,11 @@ class RelaxationAligner final : public Stage {
             "interior.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, border columns aligned")
-        .param<double>("step", 0.5, "q: the fraction of the way to the column's mean taken per iteration")
+        .param<std::string>("step_rule", "constant",
+                            "constant: the paper's fixed q; dichotomy: the variable step its conclusion proposes "
+                            "(per column the whole way, halved until the column's spread shrinks)")
+        .choices({"constant", "dichotomy"})
+        .param<double>("step", 0.5, "q: the fraction of the way to the column's mean taken per iteration (constant)")
         .range(0.01, 1)
         .param<double>("tolerance", 1e-3, "stop when no node moves more than this fraction of a cell")
         .range(1e-12, 1)
@@ -32,6 +36,7 @@ class RelaxationAligner final : public Stage {
 
   void run(RunContext& ctx) override {
     AlignSettings settings;
+    settings.rule = ctx.params().string("step_rule") == "dichotomy" ? StepRule::dichotomy : StepRule::constant;
     settings.step = ctx.params().real("step");
     settings.tolerance = ctx.params().real("tolerance");
     settings.max_iterations = static_cast<int>(ctx.params().integer("max_iterations"));
