@@ -117,6 +117,25 @@ class Command(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertTrue((work / "here.name").exists())
 
+    def test_skip_and_vary_from_the_command_line(self):
+        wf = self.tmp / "diamond.yaml"
+        shutil.copy(VALID / "diamond.yaml", wf)
+        alone = ["--set", "a.parties=1", "--set", "b.parties=1"]
+        r = run("run", str(wf), *alone, "--skip", "a", env_plugins=[PLUGINS / "testing"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual((self.tmp / "out/diamond.name").read_text(), "read.model=m+b.model=b(m)\n")
+        r = run("run", str(wf), *alone, "--vary", "b.label=x,y", "--report", str(self.tmp / "r.json"),
+                env_plugins=[PLUGINS / "testing"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual((self.tmp / "out/diamond.name").read_text(), "a.model=a(m)+b@x.model=x(m)+b@y.model=y(m)\n")
+        report = json.loads((self.tmp / "r.json").read_text())
+        self.assertEqual([s["id"] for s in report["stages"]], ["read", "a", "b@x", "b@y", "join", "write"])
+        r = run("validate", str(wf), "--skip", "read", env_plugins=[PLUGINS / "testing"])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--skip:1:1: error[cannot-skip]: cannot skip stage 'read' (testing.source): stage 'a' reads "
+                      "its output 'model' (basinmesh.BasinModel@1), and no connected input of that type can pass "
+                      "through", r.stderr)
+
     def test_failing_stage_exits_1_naming_it(self):
         r = run("run", str(VALID / "failing.yaml"), "--set", "write.path=" + str(self.tmp / "f.name"),
                 env_plugins=[PLUGINS / "testing"])
