@@ -1,1 +1,2 @@
 add_subdirectory(quality)
+add_subdirectory(compare)
