@@ -15,7 +15,8 @@ SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
 WORKFLOW = SOURCE / "tests" / "workflows" / "valid" / "compare-smoothers.yaml"
 VARIANTS = ["quality_uniform", "quality_cotangent"]
 HIGHER = ("orthogonality", "scaled_jacobian", "hex_fraction")
-LOWER = ("column_tilt", "xy_angle_deviation", "face_non_orthogonality", "inverted_cells")
+LOWER = ("column_tilt", "xy_angle_deviation", "face_non_orthogonality", "inverted_cells", "node_to_horizon_distance",
+         "cells_with_scaled_jacobian_below")
 VOID = {"meta", "br", "img", "input", "link", "hr", "col", "area", "base", "wbr", "source", "track", "embed"}
 
 
@@ -116,9 +117,10 @@ class CompareWorkflow(unittest.TestCase):
                 self.assertEqual(row["best"], [], (name, stat))
                 continue
             best = max(sign * x for x in values.values())
-            self.assertEqual(row["best"], [v for v in VARIANTS if abs(sign * values[v] - best) <= 1e-12 * max(1, abs(best))],
-                             (name, stat, values))
-            marked += 1
+            tied = [v for v in VARIANTS if abs(sign * values[v] - best) <= 1e-12 * max(1, abs(best))]
+            # Every variant within the tolerance of the best: a tie, nobody marked.
+            self.assertEqual(row["best"], [] if len(tied) == len(VARIANTS) else tied, (name, stat, values))
+            marked += len(tied) < len(VARIANTS)
         self.assertGreater(marked, 10)
         self.assertEqual(sum(self.json["wins"].values()), sum(len(r["best"]) for _, _, r in rows))
 
@@ -200,6 +202,11 @@ class AbSmoothing(unittest.TestCase):
                 self.assertEqual(scalars["inverted_cells"][w], 0, w)
                 self.assertAlmostEqual(scalars["volume"][w] / 7.7623e11, 1, delta=1e-3)
             metrics = {m["name"]: m for m in j["metrics"]}
+            # Every node and split copy lies on its own horizon within 1e-6 of the model's size (16 km).
+            for w in weights:
+                self.assertLess(metrics["node_to_horizon_distance"]["statistics"]["max"]["values"][w], 0.016, w)
+                self.assertLessEqual(scalars["cells_with_scaled_jacobian_below_0.2"][w],
+                                     scalars["cells_with_scaled_jacobian_below_0.3"][w])
             # The same grid topology in every branch: every grid quad is paired with its twin.
             for d in metrics["orthogonality"]["deltas"]:
                 self.assertTrue(d["paired"], d)

@@ -78,6 +78,8 @@ TEST(CompareDirection, FollowsTheMetricsOfAnalyzersQuality) {
   EXPECT_EQ(direction_of("hex_fraction_by_volume"), Direction::higher_is_better);
   EXPECT_EQ(direction_of("column_tilt"), Direction::lower_is_better);
   EXPECT_EQ(direction_of("xy_angle_deviation"), Direction::lower_is_better);
+  EXPECT_EQ(direction_of("node_to_horizon_distance"), Direction::lower_is_better);
+  EXPECT_EQ(direction_of("cells_with_scaled_jacobian_below_0.3"), Direction::lower_is_better);
   EXPECT_EQ(direction_of("face_non_orthogonality"), Direction::lower_is_better);
   EXPECT_EQ(direction_of("inverted_cells"), Direction::lower_is_better);
   EXPECT_EQ(direction_of("cells.hexahedron"), Direction::neutral);

@@ -178,7 +178,8 @@ void count_wins(Comparison& c, const Row& row) {
 Direction direction_of(std::string_view name) {
   for (const std::string_view prefix : {"orthogonality", "scaled_jacobian", "hex_fraction"})
     if (name.starts_with(prefix)) return Direction::higher_is_better;
-  for (const std::string_view prefix : {"column_tilt", "xy_angle_deviation", "face_non_orthogonality"})
+  for (const std::string_view prefix : {"column_tilt", "xy_angle_deviation", "face_non_orthogonality",
+                                        "node_to_horizon_distance", "cells_with_scaled_jacobian_below"})
     if (name.starts_with(prefix)) return Direction::lower_is_better;
   if (name == "inverted_cells") return Direction::lower_is_better;
   return Direction::neutral;

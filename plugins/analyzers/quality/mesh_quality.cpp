@@ -1,5 +1,7 @@
 #include "mesh_quality.hpp"
 
+#include "surface_distance.hpp"
+
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include <algorithm>
@@ -60,9 +62,10 @@ double corner_angle(const Vec3& o, const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<double>& per_cell) {
+void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& per_cell) {
   const std::size_t n = mesh.cell_count();
-  per_cell.assign(n, 0.0);
+  per_cell.scaled_jacobian.assign(n, 0.0);
+  per_cell.face_non_orthogonality.assign(n, 0.0);
   std::map<CellType, std::vector<double>> by_type;
   std::map<CellType, double> volume_by_type;
   std::vector<Vec3> centre(n);
@@ -82,7 +85,7 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<dou
     const std::span<const Vec3> view(corners.data(), static_cast<std::size_t>(k));
     const double sj = scaled_jacobian(type, view);
     const double v = cell_volume(type, view);
-    per_cell[c] = sj;
+    per_cell.scaled_jacobian[c] = sj;
     by_type[type].push_back(sj);
     volume_by_type[type] += v;
     volume += v;
@@ -92,6 +95,10 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<dou
   report.scalars["points"] = static_cast<double>(mesh.point_count());
   report.scalars["inverted_cells"] = static_cast<double>(inverted);
   report.scalars["volume"] = volume;
+  // PITFALLS §2 ranks variants by the count under 0.3 right after the minimum.
+  for (const auto& [name, bound] : {std::pair{"0.2", 0.2}, {"0.3", 0.3}, {"0.5", 0.5}})
+    report.scalars[std::string("cells_with_scaled_jacobian_below_") + name] = static_cast<double>(std::count_if(
+        per_cell.scaled_jacobian.begin(), per_cell.scaled_jacobian.end(), [&](double v) { return v < bound; }));
   for (const auto& [type, values] : by_type) {
     const std::string name(to_string(type));
     report.scalars["cells." + name] = static_cast<double>(values.size());
@@ -134,7 +141,10 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<dou
       const Vec3& nn = it->second.normal;
       const double cosine = (d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2]) /
                             (std::hypot(d[0], d[1], d[2]) * std::hypot(nn[0], nn[1], nn[2]));
-      non_orthogonality.push_back(std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegree);
+      const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegree;
+      non_orthogonality.push_back(angle);
+      for (const std::size_t cell : {c, it->second.cell})
+        per_cell.face_non_orthogonality[cell] = std::max(per_cell.face_non_orthogonality[cell], angle);
       open.erase(it);
     }
   }
@@ -181,9 +191,20 @@ void measure_grids(const GridStack& grids, QualityReport& report) {
         tilt.push_back(std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * kDegree);
       }
   }
+  // Fidelity: every node and split copy against its own horizon's triangles (PITFALLS §2.3).
+  std::vector<double> distance;
+  if (grids.unfolded)
+    for (std::size_t h = 0; h < grids.horizons.size() && h < grids.unfolded->horizons.size(); ++h) {
+      const UnfoldedHorizon& u = grids.unfolded->horizons[h];
+      const SurfaceDistance to_horizon(u.xyz, u.triangle_xyz);
+      const HorizonGrid& g = grids.horizons[h];
+      for (const auto& p : g.xyz) distance.push_back(to_horizon(p));
+      for (const auto& copy : g.splits) distance.push_back(to_horizon(copy.xyz));
+    }
   add(report, "orthogonality", "", std::move(orthogonality), 0.0, 1.0, 20);
   add(report, "xy_angle_deviation", "deg", std::move(deviation), 0.0, 90.0, 18);
   add(report, "column_tilt", "deg", std::move(tilt), 0.0, 90.0, 18);
+  if (!distance.empty()) add(report, "node_to_horizon_distance", "m", std::move(distance), 0.0, 1.0, 20);
 }
 
 }  // namespace basinmesh::quality

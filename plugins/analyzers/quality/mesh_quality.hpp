@@ -7,15 +7,21 @@
 
 namespace basinmesh::quality {
 
+// Per cell, for ParaView: the scaled Jacobian and the worst non-orthogonality of the cell's faces.
+struct CellQuality {
+  std::vector<double> scaled_jacobian, face_non_orthogonality;
+};
+
 // Volume mesh: cells by type, hex fractions by count and by volume, inverted
-// cells, total volume, the scaled Jacobian per type (per cell, in
-// `scaled_jacobian`), and face non-orthogonality (the angle between the line
-// joining two cells' centres and their shared face's normal, per interior face).
-void measure_mesh(const VolumeMesh& mesh, QualityReport& report, std::vector<double>& per_cell);
+// cells, total volume, the scaled Jacobian per type and the cells under 0.2,
+// 0.3 and 0.5, and face non-orthogonality (the angle between the line joining
+// two cells' centres and their shared face's normal, per interior face).
+void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& per_cell);
 
 // Grid stack: per quad of every horizon, orthogonality q = min over corners of
 // 1 - |θ - 90°| / 90° and the largest corner-angle deviation in plan (xy);
-// per column edge between consecutive horizons, its tilt from the vertical.
+// per column edge between consecutive horizons, its tilt from the vertical;
+// per node and split copy, its distance to its own horizon's triangles.
 void measure_grids(const GridStack& grids, QualityReport& report);
 
 }  // namespace basinmesh::quality

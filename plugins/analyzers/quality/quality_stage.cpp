@@ -17,13 +17,15 @@ class QualityAnalyzer final : public Stage {
             "cell_geometry.hpp, per type) and the face non-orthogonality of every interior face (angle between "
             "the line joining the two cell centres and the face normal, what finite-volume simulators care "
             "about). For grids: the orthogonality of every quad (min over corners of 1 - |θ - 90°|/90°, in 3D), "
-            "its largest corner-angle deviation in plan, and the tilt from vertical of every column edge. Each "
+            "its largest corner-angle deviation in plan, the tilt from vertical of every column edge, and the "
+            "distance of every node to its own horizon's triangles. Each "
             "metric is summarised (min, mean, P1, P5, median, fixed-bin histogram); the mesh output is the "
-            "input with a scaled_jacobian cell array, for ParaView.")
+            "input with scaled_jacobian and face_non_orthogonality (the worst of the cell's faces, degrees) cell "
+            "arrays, for ParaView.")
         .optional_input<VolumeMesh>("mesh", "a volume mesh")
         .optional_input<GridStack>("grids", "grids mapped to 3D")
         .output<QualityReport>("report", "every metric, per element and summarised")
-        .output<VolumeMesh>("mesh", "the input mesh with a scaled_jacobian cell array (empty without a mesh)");
+        .output<VolumeMesh>("mesh", "the input mesh with quality cell arrays (empty without a mesh)");
   }
 
   void run(RunContext& ctx) override {
@@ -34,9 +36,10 @@ class QualityAnalyzer final : public Stage {
     auto mesh = std::make_shared<VolumeMesh>();
     if (ctx.has("mesh")) {
       *mesh = *ctx.in<VolumeMesh>("mesh");
-      std::vector<double> sj;
-      measure_mesh(*mesh, report, sj);
-      mesh->cell_data.push_back({"scaled_jacobian", 1, std::move(sj)});
+      CellQuality per_cell;
+      measure_mesh(*mesh, report, per_cell);
+      mesh->cell_data.push_back({"scaled_jacobian", 1, std::move(per_cell.scaled_jacobian)});
+      mesh->cell_data.push_back({"face_non_orthogonality", 1, std::move(per_cell.face_non_orthogonality)});
       char buffer[200];
       std::snprintf(buffer, sizeof buffer,
                     "%.0f cells, %.0f inverted, hexahedra %.1f %% by count and %.1f %% by volume",
