@@ -12,19 +12,32 @@ std::atomic<unsigned> counter{0};
 }
 
 AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-  // A missing folder is made (out/report.html in a fresh checkout); failing that, writing fails.
-  std::error_code ec;
-  if (!target_.parent_path().empty()) std::filesystem::create_directories(target_.parent_path(), ec);
   // Hidden, and unique per process and writer, so concurrent writers never collide.
-  temporary_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp" + std::to_string(::getpid()) + "." +
-                                        std::to_string(counter++));
+  std::string name = ".";  // appended piecewise: gcc 12 -O3 warns falsely (-Wrestrict) on a chain of +
+  name += target_.filename().string();
+  name += ".tmp";
+  name += std::to_string(::getpid());
+  name += ".";
+  name += std::to_string(counter++);
+  temporary_ = target_.parent_path() / name;
+  // A missing folder is made (out/report.html in a fresh checkout) and, if nothing is committed,
+  // removed again; failing that, writing the temporary fails and names the path.
+  std::error_code ec;
+  for (auto folder = target_.parent_path(); !folder.empty() && !std::filesystem::exists(folder, ec);
+       folder = folder.parent_path()) {
+    created_.push_back(folder);
+    if (folder == folder.parent_path()) break;
+  }
+  std::filesystem::create_directories(target_.parent_path(), ec);
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove(temporary_, ec);
-  }
+  if (committed_) return;
+  std::error_code ec;
+  std::filesystem::remove(temporary_, ec);
+  // Innermost first, and only while empty: a concurrent writer's files in a shared new folder stay.
+  for (const auto& folder : created_)
+    if (!std::filesystem::remove(folder, ec)) break;
 }
 
 void AtomicFile::commit() {

@@ -1,10 +1,11 @@
 #pragma once
 // Writes a file so that a failure never leaves half of it: the data goes to a
 // temporary beside the target, which replaces the target only on commit().
-// The target's folder is created when missing.
+// A missing target folder is created, and removed again when nothing is committed.
 #include <basinmesh/export.hpp>
 
 #include <filesystem>
+#include <vector>
 
 namespace basinmesh {
 
@@ -23,6 +24,7 @@ class BASINMESH_API AtomicFile {
 
  private:
   std::filesystem::path target_, temporary_;
+  std::vector<std::filesystem::path> created_;  // folders this writer made, innermost first
   bool committed_ = false;
 };
 

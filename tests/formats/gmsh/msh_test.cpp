@@ -207,8 +207,10 @@ TEST_F(Msh, InconsistentMeshesWriteNothing) {
 }
 
 TEST_F(Msh, UnwritableTargetLeavesNothing) {
-  EXPECT_THROW(write_msh(test::mixed_mesh(), dir_ / "missing" / "m.msh"), std::runtime_error);
-  EXPECT_TRUE(files().empty());
+  write_text(dir_ / "plain", "a file, not a folder");
+  EXPECT_THROW(write_msh(test::mixed_mesh(), dir_ / "plain" / "m.msh"), std::runtime_error);
+  EXPECT_EQ(files(), std::set<std::string>{"plain"});
+  fs::remove(dir_ / "plain");
   write_text(dir_ / "old.msh", "old");
   fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
   if (::geteuid() != 0) {  // root writes anyway

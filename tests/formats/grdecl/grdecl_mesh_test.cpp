@@ -514,13 +514,14 @@ TEST_F(GrdeclStages, AFailingWriteLeavesNoFile) {
   test::BoxGrid box(1, 1, 1);
   std::ofstream(dir_ / "in.grdecl") << box.text();
   // A mesh from VTK's side would lack i, j, k; here: a reader output stripped by nothing, so fake it
-  // with a bad path instead (a folder that does not exist).
+  // with a bad path instead (below a file, where no folder can be made).
+  std::ofstream(dir_ / "plain") << "a file, not a folder";
   const auto result =
       run("basinmesh: 1\nstages:\n"
           "  read: { type: readers.grdecl, params: { path: in.grdecl } }\n"
-          "  write: { type: writers.grdecl, in: { mesh: read.mesh }, params: { path: no/such/out.grdecl } }\n");
+          "  write: { type: writers.grdecl, in: { mesh: read.mesh }, params: { path: plain/out.grdecl } }\n");
   EXPECT_NE(result.status, StageStatus::ok);
-  EXPECT_FALSE(fs::exists(dir_ / "no"));
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "plain"));
 }
 
 }  // namespace

@@ -276,9 +276,11 @@ TEST_F(VtkWriters, NoTemporaryIsLeftAfterSuccess) {
   EXPECT_EQ(files(), (std::set<std::string>{"mesh.vtu", "mesh_faces.vtp", "model.vtp"}));
 }
 
-TEST_F(VtkWriters, MissingFolderThrowsNamingThePath) {
-  const auto vtu = dir_ / "missing" / "mesh.vtu";
-  const auto vtp = dir_ / "missing" / "model.vtp";
+TEST_F(VtkWriters, UnwritableFolderThrowsNamingThePath) {
+  std::ofstream(dir_ / "plain") << "a file, not a folder";
+  const auto vtu = dir_ / "plain" / "mesh.vtu";
+  const auto vtp = dir_ / "plain" / "model.vtp";
+  const auto before = files();
   try {
     write_vtu(test::sample_volume_mesh(), vtu);
     FAIL() << "no exception";
@@ -291,8 +293,7 @@ TEST_F(VtkWriters, MissingFolderThrowsNamingThePath) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(vtp.string()), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(fs::exists(dir_ / "missing"));
-  EXPECT_TRUE(files().empty());
+  EXPECT_EQ(files(), before);  // nothing beside the file that was there
 }
 
 TEST_F(VtkWriters, FailedRenameLeavesNoFile) {
