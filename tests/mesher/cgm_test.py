@@ -234,7 +234,7 @@ class Mesher(unittest.TestCase):
 
     def test_smoothing_keeps_the_mesh_valid_and_the_solvers_agree(self):
         """smoothers.laplacian between map and assemble on modelA2: every weighting gives a valid,
-        conforming mesh; conjugate-gradient and Gauss-Seidel solves agree with the direct one;
+        conforming mesh; conjugate-gradient, multigrid and Gauss-Seidel solves agree with the direct one;
         the result is the same for any thread count."""
         import numpy as np
 
@@ -246,7 +246,9 @@ class Mesher(unittest.TestCase):
         points = {}
         for weights, solver, threads in [("uniform", "direct", "2"), ("mean_value", "direct", "2"),
                                          ("cotangent", "direct", "2"), ("cotangent", "direct", "1"),
-                                         ("cotangent", "conjugate_gradient", "2"), ("cotangent", "gauss_seidel", "2")]:
+                                         ("cotangent", "conjugate_gradient", "2"), ("cotangent", "gauss_seidel", "2"),
+                                         ("cotangent", "multigrid", "2"), ("cotangent", "multigrid", "1"),
+                                         ("mean_value", "multigrid", "2")]:
             out = self.tmp / f"{weights}-{solver}-{threads}" / "a2.vtu"
             out.parent.mkdir()
             r = self.run_text(wf, "--set", f"read.path={self.ringmesh('modelA2')}", "--set", f"write.path={out}",
@@ -255,14 +257,18 @@ class Mesher(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             self.check(out, BOX_VOLUME, 1e-3)
             points[(weights, solver, threads)] = out
-        same = [points[("cotangent", "direct", t)].read_bytes() for t in ("1", "2")]
-        self.assertEqual(same[0], same[1])
+        for solver in ("direct", "multigrid"):
+            same = [points[("cotangent", solver, t)].read_bytes() for t in ("1", "2")]
+            self.assertEqual(same[0], same[1], solver)
         direct = mesh_checker.read_vtu(str(points[("cotangent", "direct", "2")])).points
-        # Both stop at a relative residual of 1e-8; Gauss-Seidel's error is far larger than its
+        # The iterative solvers stop at a relative residual of 1e-8; Gauss-Seidel's error is far larger than its
         # residual (its slow modes barely show in the residual: PITFALLS P3), hence its wider bound.
-        for solver, bound in (("conjugate_gradient", 1e-3), ("gauss_seidel", 0.05)):
+        for solver, bound in (("conjugate_gradient", 1e-3), ("multigrid", 1e-3), ("gauss_seidel", 0.05)):
             other = mesh_checker.read_vtu(str(points[("cotangent", solver, "2")])).points
             self.assertLess(float(np.abs(other - direct).max()), bound, solver)
+        # Mean-value weights (not symmetric: BiCGSTAB) at the same residual: 1.5e-3 measured.
+        mean_value = [mesh_checker.read_vtu(str(points[("mean_value", s, "2")])).points for s in ("direct", "multigrid")]
+        self.assertLess(float(np.abs(mean_value[0] - mean_value[1]).max()), 5e-3, "mean_value multigrid")
 
     def test_aligned_borders_and_uniform_weights_give_vertical_columns(self):
         """workflows/cgm-optimised.yaml on modelA1 (vertical box sides, no fault): the aligner brings the

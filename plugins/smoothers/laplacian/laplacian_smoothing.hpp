@@ -17,7 +17,10 @@
 namespace basinmesh::smoothing {
 
 enum class Weights { uniform, cotangent, mean_value };
-enum class Solver { direct, gauss_seidel, conjugate_gradient };
+// direct: CHOLMOD supernodal Cholesky (sparse LU when not symmetric); eigen_ldlt: Eigen's simplicial
+// LDLT, the peer it replaced; multigrid: CG (BiCGSTAB when not symmetric) with a geometric
+// multigrid preconditioner on the grid's 9-point stencil (structured_multigrid.hpp).
+enum class Solver { direct, gauss_seidel, conjugate_gradient, multigrid, eigen_ldlt };
 
 struct SmoothSettings {
   Weights weights = Weights::cotangent;

@@ -20,15 +20,17 @@ class LaplacianSmoother final : public Stage {
             "straight above or below its new plan position on its own horizon, inside its own fault block. A "
             "step that folds a quad in plan is halved until none does (counted). Solved in plan, not in the "
             "unfolded plane, because the same weights and fixed nodes then give the same plan positions on "
-            "every horizon: vertical columns. Solvers: direct (sparse Cholesky, LU for mean_value), "
-            "gauss_seidel (the paper's, stopped on the true residual) and conjugate_gradient (incomplete "
-            "Cholesky preconditioner; BiCGSTAB for mean_value). Horizons are smoothed in parallel.")
+            "every horizon: vertical columns. Solvers: direct (CHOLMOD supernodal Cholesky, LU for "
+            "mean_value), eigen_ldlt (Eigen's simplicial LDLT), gauss_seidel (the paper's, stopped on the true "
+            "residual), conjugate_gradient (incomplete Cholesky preconditioner; BiCGSTAB for mean_value) and "
+            "multigrid (conjugate gradients preconditioned by a geometric multigrid V-cycle on the grid's "
+            "9-point stencil, BiCGSTAB for mean_value; the fastest). Horizons are smoothed in parallel.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors smoothed")
         .param<std::string>("weights", "cotangent", "edge weights")
         .choices({"uniform", "cotangent", "mean_value"})
         .param<std::string>("solver", "direct", "linear solver")
-        .choices({"direct", "gauss_seidel", "conjugate_gradient"})
+        .choices({"direct", "gauss_seidel", "conjugate_gradient", "multigrid", "eigen_ldlt"})
         .param<bool>("clamp_negative", true, "set negative cotangent weights to 0")
         .param<bool>("both_diagonals", true, "average each quad's two triangulations")
         .param<double>("tolerance", 1e-8, "relative residual the iterative solvers reach")
@@ -45,9 +47,11 @@ class LaplacianSmoother final : public Stage {
                        : weights == "cotangent" ? Weights::cotangent
                                                 : Weights::mean_value;
     const std::string solver = p.string("solver");
-    settings.solver = solver == "direct"         ? Solver::direct
-                      : solver == "gauss_seidel" ? Solver::gauss_seidel
-                                                 : Solver::conjugate_gradient;
+    settings.solver = solver == "direct"               ? Solver::direct
+                      : solver == "gauss_seidel"       ? Solver::gauss_seidel
+                      : solver == "conjugate_gradient" ? Solver::conjugate_gradient
+                      : solver == "multigrid"          ? Solver::multigrid
+                                                       : Solver::eigen_ldlt;
     settings.clamp_negative = p.boolean("clamp_negative");
     settings.both_diagonals = p.boolean("both_diagonals");
     settings.tolerance = p.real("tolerance");

@@ -1,0 +1,489 @@
+#include "structured_multigrid.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace basinmesh::smoothing {
+namespace {
+
+// A fine line's parents on the coarser level, in padded coordinates: a C-line is coarse line p0
+// (p1 = p0), an F-line lies between coarse lines p0 and p1.
+struct Interpolation {
+  std::uint32_t p0 = 0, p1 = 0;
+  bool between = false;
+};
+
+// Coarse line k is fine line 2k, and the last fine line is always a coarse one (so odd and even
+// sizes both work); fewer than 3 lines are not coarsened (semi-coarsening in the other direction).
+std::vector<Interpolation> coarsen_lines(std::uint32_t n, std::uint32_t& m) {
+  std::vector<Interpolation> p(n);
+  m = n < 3 ? n : n / 2 + 1;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (n < 3 || i % 2 == 0)
+      p[i].p0 = p[i].p1 = (n < 3 ? i : i / 2) + 1;
+    else if (i == n - 1)
+      p[i].p0 = p[i].p1 = m;
+    else
+      p[i] = {(i - 1) / 2 + 1, (i + 1) / 2 + 1, true};
+  }
+  return p;
+}
+
+// Prolongation weights of a fine node on its parents (y.p0,x.p0), (y.p0,x.p1), (y.p1,x.p0), (y.p1,x.p1).
+using Weights4 = std::array<float, 4>;
+
+// Operator-dependent prolongation (Dendy's black-box multigrid): a node between two coarse nodes
+// takes the weights of its row collapsed across the line, a node between four the weights its
+// stencil gives through its neighbours. Bilinear interpolation ignores the weights and loses
+// the coarse correction where they jump from node to node, as clamped cotangent weights on a
+// jittered grid do. Falls back to bilinear where the collapsed row is not an M-matrix row.
+// Zero on fixed nodes (their correction is 0).
+LargeVector<Weights4> prolongation(const GridStencil& a, const std::vector<Interpolation>& ci,
+                                   const std::vector<Interpolation>& cj) {
+  LargeVector<Weights4> w(a.size(), Weights4{});
+  auto c = [&](std::size_t v, int d) { return a.a[v][1 + d]; };  // d: E NE N NW W SW S SE
+  auto set = [&](std::size_t v, Weights4 value, const Weights4& bilinear) {
+    for (const float x : value)
+      if (!(x >= 0)) value = bilinear;
+    w[v] = value;
+  };
+  for (int pass = 0; pass < 2; ++pass)  // nodes between four coarse nodes use their neighbours' weights
+    for (std::uint32_t j = 0; j < a.nj; ++j)
+      for (std::uint32_t i = 0; i < a.ni; ++i) {
+        const std::size_t v = a.at(i, j);
+        const bool fx = ci[i].between, fy = cj[j].between;
+        if (!a.free[v] || (pass == 1) != (fx && fy)) continue;
+        const double centre = a.a[v][0];
+        if (!fx && !fy) {
+          w[v] = {1, 0, 0, 0};
+        } else if (fx && !fy) {
+          const double rc = centre + c(v, 2) + c(v, 6);
+          set(v,
+              {static_cast<float>(-(c(v, 3) + c(v, 4) + c(v, 5)) / rc),
+               static_cast<float>(-(c(v, 0) + c(v, 1) + c(v, 7)) / rc), 0, 0},
+              {0.5F, 0.5F, 0, 0});
+        } else if (!fx && fy) {
+          const double rc = centre + c(v, 0) + c(v, 4);
+          set(v,
+              {static_cast<float>(-(c(v, 5) + c(v, 6) + c(v, 7)) / rc), 0,
+               static_cast<float>(-(c(v, 1) + c(v, 2) + c(v, 3)) / rc), 0},
+              {0.5F, 0, 0.5F, 0});
+        } else {
+          auto n = [&](int d) { return w[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + a.offset(d))]; };
+          const std::array<double, 4> sum{
+              c(v, 5) + c(v, 6) * n(6)[0] + c(v, 4) * n(4)[0], c(v, 7) + c(v, 6) * n(6)[1] + c(v, 0) * n(0)[0],
+              c(v, 3) + c(v, 2) * n(2)[0] + c(v, 4) * n(4)[2], c(v, 1) + c(v, 2) * n(2)[1] + c(v, 0) * n(0)[2]};
+          Weights4 value{};
+          for (int k = 0; k < 4; ++k) value[k] = static_cast<float>(-sum[k] / centre);
+          set(v, value, {0.25F, 0.25F, 0.25F, 0.25F});
+        }
+      }
+  return w;
+}
+
+struct Parent {
+  std::size_t index;   // the coarse node
+  std::uint32_t i, j;  // its padded coordinates
+  double weight;
+};
+
+// The (up to 4) coarse nodes fine node (i,j) interpolates from, with their weights.
+[[gnu::always_inline]] inline int parents_of(const std::vector<Interpolation>& ci, const std::vector<Interpolation>& cj,
+                                             const Weights4& w, std::size_t coarse_stride, std::uint32_t i,
+                                             std::uint32_t j, std::array<Parent, 4>& out) {
+  int n = 0;
+  const std::array<std::uint32_t, 4> pi{ci[i].p0, ci[i].p1, ci[i].p0, ci[i].p1};
+  const std::array<std::uint32_t, 4> pj{cj[j].p0, cj[j].p0, cj[j].p1, cj[j].p1};
+  for (int k = 0; k < 4; ++k)
+    if (w[k] != 0) out[n++] = {pj[k] * coarse_stride + pi[k], pi[k], pj[k], static_cast<double>(w[k])};
+  return n;
+}
+
+// The coefficient index of the coarse neighbour at (di, dj), each in -1..1.
+constexpr std::array<std::array<int, 3>, 3> kCoefficientAt{{{6, 7, 8}, {5, 0, 1}, {4, 3, 2}}};
+
+// P^T A P with P bilinear and zero on fixed fine nodes, node by node: a fine free node f couples
+// to its stencil neighbours g, and each pair of their parents (I, J) gets w_fI a_fg w_gJ. I and
+// J are at most one coarse line apart, so the coarse stencil is 9-point again. A coarse node
+// that no free fine node sees, or whose diagonal is not positive, is fixed (dropped, row and
+// column, so that symmetry is kept).
+GridStencil galerkin(const GridStencil& fine, const std::vector<Interpolation>& ci,
+                     const std::vector<Interpolation>& cj, const LargeVector<Weights4>& w, std::uint32_t mi,
+                     std::uint32_t mj) {
+  GridStencil coarse(mi, mj);
+  const std::size_t cs = coarse.stride();
+  auto& sum = coarse.a;  // summed in place, then checked
+  std::fill(sum.begin(), sum.end(), std::array<double, 9>{});
+  std::array<Parent, 4> pf{};
+  std::array<std::array<Parent, 4>, 9> pg{};
+  std::array<int, 9> ng{};
+  for (std::uint32_t j = 0; j < fine.nj; ++j)
+    for (std::uint32_t i = 0; i < fine.ni; ++i) {
+      const std::size_t f = fine.at(i, j);
+      if (!fine.free[f]) continue;
+      const int nf = parents_of(ci, cj, w[f], cs, i, j, pf);
+      const auto& row = fine.a[f];
+      for (int k = 0; k < 9; ++k) {
+        ng[k] = 0;
+        if (row[k] == 0) continue;
+        const int di = k == 0 ? 0 : kStencilDirection[k - 1][0], dj = k == 0 ? 0 : kStencilDirection[k - 1][1];
+        if (k > 0 && !fine.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(f) + fine.offset(k - 1))])
+          continue;
+        const std::size_t g =
+            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(f) + (k == 0 ? 0 : fine.offset(k - 1)));
+        ng[k] = parents_of(ci, cj, w[g], cs, static_cast<std::uint32_t>(static_cast<int>(i) + di),
+                           static_cast<std::uint32_t>(static_cast<int>(j) + dj), pg[k]);
+      }
+      for (int a = 0; a < nf; ++a) {
+        auto& to = sum[pf[a].index];
+        for (int k = 0; k < 9; ++k) {
+          const double wa = pf[a].weight * row[k];
+          for (int b = 0; b < ng[k]; ++b) {
+            const auto di = static_cast<std::size_t>(pg[k][b].i + 1 - pf[a].i);
+            const auto dj = static_cast<std::size_t>(pg[k][b].j + 1 - pf[a].j);
+            to[static_cast<std::size_t>(kCoefficientAt[dj][di])] += wa * pg[k][b].weight;
+          }
+        }
+      }
+    }
+  for (std::size_t v = 0; v < coarse.size(); ++v) {
+    double off = 0;
+    for (int k = 1; k < 9; ++k) off += std::abs(sum[v][k]);
+    if (sum[v][0] > 1e-12 * off && sum[v][0] > 0)
+      coarse.free[v] = 1;
+    else
+      sum[v] = {1};
+  }
+  for (std::size_t v = 0; v < coarse.size(); ++v)
+    if (coarse.free[v])
+      for (int d = 0; d < 8; ++d)
+        if (!coarse.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + coarse.offset(d))])
+          coarse.a[v][1 + d] = 0;
+  return coarse;
+}
+
+// A level's operator as the smoother reads it: the rows divided by their centre, so that a
+// Gauss-Seidel update is one multiply-add away from its neighbour's (no division on the chain),
+// in single precision, which halves the memory traffic; only the preconditioner sees it (the
+// outer iteration uses the double-precision operator).
+struct SmoothingRow {
+  float centre = 1, inverse = 1;
+  std::array<float, 8> scaled{};  // a_d / centre, directions E NE N NW W SW S SE
+};
+
+// Below this many nodes the coarse problem is solved directly (dense, fast at this size).
+constexpr std::size_t kCoarsest = 128;
+
+}  // namespace
+
+struct StructuredMultigrid::Hierarchy {
+  struct Level {
+    std::uint32_t ni = 0, nj = 0;
+    std::size_t stride = 0;
+    std::array<std::ptrdiff_t, 8> offset{};
+    LargeVector<SmoothingRow> a;
+    std::vector<std::uint8_t> free;
+    GridField rhs, solution;            // unused on level 0 (the caller's vectors)
+    std::vector<Interpolation> ci, cj;  // this level's columns and rows from the next coarser level
+    LargeVector<Weights4> weight;       // and the prolongation weights of its nodes
+
+    explicit Level(const GridStencil& s) : ni(s.ni), nj(s.nj), stride(s.stride()), a(s.size()), free(s.free) {
+      for (int d = 0; d < 8; ++d) offset[d] = s.offset(d);
+      for (std::size_t v = 0; v < s.size(); ++v) {
+        if (!free[v]) continue;
+        a[v].centre = static_cast<float>(s.a[v][0]);
+        const double inverse = 1 / s.a[v][0];
+        a[v].inverse = static_cast<float>(inverse);
+        for (int d = 0; d < 8; ++d) a[v].scaled[d] = static_cast<float>(s.a[v][1 + d] * inverse);
+      }
+    }
+    [[nodiscard]] std::size_t row(std::uint32_t j) const { return (j + 1) * stride + 1; }
+
+    // Sum of scaled[d] x[v + offset[d]] over the directions in `order`.
+    template <std::size_t N>
+    Pair sum(std::size_t v, const GridField& x, const std::array<int, N>& order) const {
+      double s0 = 0, s1 = 0;
+      for (const int d : order) {
+        const Pair& n = x[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset[d])];
+        s0 += static_cast<double>(a[v].scaled[d]) * n[0];
+        s1 += static_cast<double>(a[v].scaled[d]) * n[1];
+      }
+      return {s0, s1};
+    }
+    void update(std::size_t v, const GridField& b, GridField& x, const Pair& s, int last) const {
+      const double w = a[v].scaled[last], inv = a[v].inverse;
+      const Pair& n = x[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset[last])];
+      x[v] = {b[v][0] * inv - s[0] - w * n[0], b[v][1] * inv - s[1] - w * n[1]};
+    }
+
+    // Forward Gauss-Seidel from x = 0: only the nodes already updated (W, SW, S, SE) count.
+    void first_sweep(const GridField& b, GridField& x) const {
+      for (std::uint32_t j = 0; j < nj; ++j)
+        for (std::size_t v = row(j), end = v + ni; v < end; ++v) {
+          if (!free[v]) {
+            x[v] = {0, 0};
+            continue;
+          }
+          update(v, b, x, sum(v, x, std::array<int, 3>{5, 6, 7}), 4);
+        }
+    }
+    // The residual b - A x, restricted at once to the coarser level's right-hand side (P^T r).
+    void residual_restrict(const GridField& b, const GridField& x, Level& coarse) const {
+      std::fill(coarse.rhs.begin(), coarse.rhs.end(), Pair{0, 0});
+      for (std::uint32_t j = 0; j < nj; ++j) {
+        const Interpolation& y = cj[j];
+        for (std::uint32_t i = 0; i < ni; ++i) {
+          const std::size_t v = row(j) + i;
+          if (!free[v]) continue;
+          const Pair s = sum(v, x, std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
+          const double c = a[v].centre;
+          const Pair r{b[v][0] - c * (x[v][0] + s[0]), b[v][1] - c * (x[v][1] + s[1])};
+          const Interpolation& xi = ci[i];
+          const std::array<std::size_t, 4> to{y.p0 * coarse.stride + xi.p0, y.p0 * coarse.stride + xi.p1,
+                                              y.p1 * coarse.stride + xi.p0, y.p1 * coarse.stride + xi.p1};
+          const Weights4& w = weight[v];
+          for (int k = 0; k < 4; ++k) {
+            coarse.rhs[to[k]][0] += static_cast<double>(w[k]) * r[0];
+            coarse.rhs[to[k]][1] += static_cast<double>(w[k]) * r[1];
+          }
+        }
+      }
+    }
+    // x += P x_coarse on row j.
+    void prolong_row(std::uint32_t j, const Level& coarse, GridField& x) const {
+      const Interpolation& y = cj[j];
+      for (std::uint32_t i = 0; i < ni; ++i) {
+        const std::size_t v = row(j) + i;
+        if (!free[v]) continue;
+        const Interpolation& xi = ci[i];
+        const Pair& a00 = coarse.solution[y.p0 * coarse.stride + xi.p0];
+        const Pair& a01 = coarse.solution[y.p0 * coarse.stride + xi.p1];
+        const Pair& a10 = coarse.solution[y.p1 * coarse.stride + xi.p0];
+        const Pair& a11 = coarse.solution[y.p1 * coarse.stride + xi.p1];
+        const Weights4& w = weight[v];
+        for (int c = 0; c < 2; ++c)
+          x[v][c] += static_cast<double>(w[0]) * a00[c] + static_cast<double>(w[1]) * a01[c] +
+                     static_cast<double>(w[2]) * a10[c] + static_cast<double>(w[3]) * a11[c];
+      }
+    }
+    // The correction prolonged and a backward Gauss-Seidel sweep, in one pass: row j is smoothed
+    // once the row below it has its correction.
+    void correct_and_sweep_back(const Level& coarse, const GridField& b, GridField& x) const {
+      prolong_row(nj - 1, coarse, x);
+      for (std::uint32_t j = nj; j-- > 0;) {
+        if (j > 0) prolong_row(j - 1, coarse, x);
+        for (std::size_t first = row(j), v = first + ni; v-- > first;)
+          if (free[v]) update(v, b, x, sum(v, x, std::array<int, 7>{1, 2, 3, 4, 5, 6, 7}), 0);
+      }
+    }
+  };
+  std::vector<Level> levels;
+  std::vector<std::size_t> unknowns;                                 // the coarsest level's free nodes
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> coarsest;  // exact, even if singular
+
+  void cycle(std::size_t l, const GridField& b, GridField& x) {
+    Level& level = levels[l];
+    if (l + 1 == levels.size()) {
+      Eigen::MatrixXd rhs(static_cast<Eigen::Index>(unknowns.size()), 2);
+      for (std::size_t u = 0; u < unknowns.size(); ++u)
+        for (int c = 0; c < 2; ++c) rhs(static_cast<Eigen::Index>(u), c) = b[unknowns[u]][c];
+      const Eigen::MatrixXd solution = coarsest.solve(rhs);
+      std::fill(x.begin(), x.end(), Pair{0, 0});
+      for (std::size_t u = 0; u < unknowns.size(); ++u)
+        for (int c = 0; c < 2; ++c) x[unknowns[u]][c] = solution(static_cast<Eigen::Index>(u), c);
+      return;
+    }
+    Level& coarse = levels[l + 1];
+    level.first_sweep(b, x);
+    level.residual_restrict(b, x, coarse);
+    cycle(l + 1, coarse.rhs, coarse.solution);
+    level.correct_and_sweep_back(coarse, b, x);
+  }
+};
+
+StructuredMultigrid::StructuredMultigrid(const GridStencil& fine) : h_(std::make_unique<Hierarchy>()) {
+  GridStencil coarser;  // the Galerkin operator of the level being built (the fine one is not copied)
+  const GridStencil* current_ = &fine;
+  for (;;) {
+    const GridStencil& current = *current_;
+    Hierarchy::Level level(current);
+    if (!h_->levels.empty()) {
+      level.rhs = current.field();
+      level.solution = current.field();
+    }
+    const std::size_t nodes = static_cast<std::size_t>(current.ni) * current.nj;
+    const bool last = nodes <= kCoarsest || (current.ni < 3 && current.nj < 3);
+    std::uint32_t mi = 0, mj = 0;
+    if (!last) {
+      level.ci = coarsen_lines(current.ni, mi);
+      level.cj = coarsen_lines(current.nj, mj);
+      level.weight = prolongation(current, level.ci, level.cj);
+    }
+    h_->levels.push_back(std::move(level));
+    if (last) break;
+    const Hierarchy::Level& built = h_->levels.back();
+    coarser = galerkin(current, built.ci, built.cj, built.weight, mi, mj);
+    current_ = &coarser;
+  }
+  const GridStencil& current = *current_;
+  // The coarsest level, dense, on its free nodes.
+  std::vector<std::ptrdiff_t> index(current.size(), -1);
+  for (std::size_t v = 0; v < current.size(); ++v)
+    if (current.free[v]) {
+      index[v] = static_cast<std::ptrdiff_t>(h_->unknowns.size());
+      h_->unknowns.push_back(v);
+    }
+  const auto n = static_cast<Eigen::Index>(h_->unknowns.size());
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index u = 0; u < n; ++u) {
+    const std::size_t v = h_->unknowns[static_cast<std::size_t>(u)];
+    dense(u, u) = current.a[v][0];
+    for (int d = 0; d < 8; ++d) {
+      const std::ptrdiff_t m = index[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + current.offset(d))];
+      if (m >= 0) dense(u, m) += current.a[v][1 + d];
+    }
+  }
+  h_->coarsest.compute(dense);
+}
+
+StructuredMultigrid::~StructuredMultigrid() = default;
+
+std::size_t StructuredMultigrid::levels() const { return h_->levels.size(); }
+
+void StructuredMultigrid::precondition(const GridField& r, GridField& z) { h_->cycle(0, r, z); }
+
+namespace {
+
+Pair dot(const GridField& u, const GridField& v) {
+  Pair s{0, 0};
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    s[0] += u[k][0] * v[k][0];
+    s[1] += u[k][1] * v[k][1];
+  }
+  return s;
+}
+
+double ratio(double num, double den) { return den != 0 ? num / den : 0.0; }
+
+// x += alpha p and r -= alpha q, per column; returns the squared norms of the new r.
+Pair step(GridField& x, const GridField& p, GridField& r, const GridField& q, const Pair& alpha) {
+  Pair rr{0, 0};
+  for (std::size_t v = 0; v < r.size(); ++v)
+    for (int c = 0; c < 2; ++c) {
+      x[v][c] += alpha[c] * p[v][c];
+      r[v][c] -= alpha[c] * q[v][c];
+      rr[c] += r[v][c] * r[v][c];
+    }
+  return rr;
+}
+
+// The outer iteration: what it needs to check the true residual and to stop.
+struct Outer {
+  const GridStencil& a;
+  const GridField& b;
+  GridField& x;
+  Pair target{};  // squared: tolerance^2 ||b||^2 per column
+  std::array<bool, 2> done{false, false};
+  Pair truth{};  // the squared true residual of each column, when done
+  GridField scratch;
+
+  // When a column's recurrence says it has converged: true residual, kept in r if it has not.
+  bool check(const Pair& claimed, GridField& r) {
+    if ((done[0] || claimed[0] > target[0]) && (done[1] || claimed[1] > target[1])) return false;
+    if (scratch.empty()) scratch = a.field();
+    const Pair now = residual(a, b, x, scratch);
+    for (int c = 0; c < 2; ++c) {
+      if (done[c] || claimed[c] > target[c]) continue;
+      if (now[c] <= target[c]) {
+        done[c] = true;
+        truth[c] = now[c];  // a done column does not move any more
+      } else {
+        for (std::size_t v = 0; v < r.size(); ++v) r[v][c] = scratch[v][c];
+      }
+    }
+    return done[0] && done[1];
+  }
+};
+
+void conjugate_gradients(StructuredMultigrid& mg, Outer& o, GridField& r, int max_iterations, MultigridResult& result) {
+  GridField z = o.a.field(), p, q = o.a.field();
+  mg.precondition(r, z);
+  Pair rz = dot(r, z);
+  p = z;
+  for (int it = 1; it <= max_iterations; ++it) {
+    const Pair pq = multiply(o.a, p, q);
+    Pair alpha{};
+    for (int c = 0; c < 2; ++c) alpha[c] = o.done[c] ? 0 : ratio(rz[c], pq[c]);
+    const Pair rr = step(o.x, p, r, q, alpha);
+    result.iterations = static_cast<std::size_t>(it);
+    if (o.check(rr, r)) return;
+    mg.precondition(r, z);
+    const Pair next = dot(r, z);
+    Pair beta{};
+    for (int c = 0; c < 2; ++c) beta[c] = o.done[c] ? 0 : ratio(next[c], rz[c]);
+    rz = next;
+    for (std::size_t v = 0; v < p.size(); ++v)
+      for (int c = 0; c < 2; ++c) p[v][c] = z[v][c] + beta[c] * p[v][c];
+  }
+}
+
+// Right-preconditioned BiCGSTAB (van der Vorst), for the non-symmetric mean-value weights.
+void bicgstab(StructuredMultigrid& mg, Outer& o, GridField& r, int max_iterations, MultigridResult& result) {
+  const GridField rhat = r;
+  GridField p = o.a.field(), v = o.a.field(), ph = o.a.field(), sh = o.a.field(), t = o.a.field();
+  Pair rho{1, 1}, alpha{1, 1}, omega{1, 1};
+  for (int it = 1; it <= max_iterations; ++it) {
+    const Pair next = dot(rhat, r);
+    Pair beta{};
+    for (int c = 0; c < 2; ++c) beta[c] = o.done[c] ? 0 : ratio(next[c], rho[c]) * ratio(alpha[c], omega[c]);
+    rho = next;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      for (int c = 0; c < 2; ++c) p[k][c] = r[k][c] + beta[c] * (p[k][c] - omega[c] * v[k][c]);
+    mg.precondition(p, ph);
+    multiply(o.a, ph, v);
+    const Pair rv = dot(rhat, v);
+    for (int c = 0; c < 2; ++c) alpha[c] = o.done[c] ? 0 : ratio(rho[c], rv[c]);
+    const Pair ss = step(o.x, ph, r, v, alpha);  // r is s now
+    result.iterations = static_cast<std::size_t>(it);
+    if (o.check(ss, r)) return;
+    mg.precondition(r, sh);
+    multiply(o.a, sh, t);
+    const Pair ts = dot(t, r), tt = dot(t, t);
+    for (int c = 0; c < 2; ++c) omega[c] = o.done[c] ? 0 : ratio(ts[c], tt[c]);
+    const Pair rr = step(o.x, sh, r, t, omega);
+    if (o.check(rr, r)) return;
+  }
+}
+
+}  // namespace
+
+MultigridResult solve_multigrid(const GridStencil& a, const GridField& b, GridField& x,
+                                const MultigridSettings& settings) {
+  MultigridResult result;
+  const Pair bb = squared_norms(a, b);
+  Outer o{a, b, x, {}, {false, false}, {}, {}};
+  for (int c = 0; c < 2; ++c) o.target[c] = settings.tolerance * settings.tolerance * std::max(bb[c], 1e-300);
+  GridField r = a.field();
+  const Pair r0 = residual(a, b, x, r);
+  for (int c = 0; c < 2; ++c) {
+    o.done[c] = r0[c] <= o.target[c];
+    o.truth[c] = r0[c];
+  }
+  if (!o.done[0] || !o.done[1]) {
+    StructuredMultigrid mg(a);
+    result.levels = mg.levels();
+    if (settings.symmetric)
+      conjugate_gradients(mg, o, r, settings.max_iterations, result);
+    else
+      bicgstab(mg, o, r, settings.max_iterations, result);
+  }
+  const Pair rr = o.done[0] && o.done[1] ? o.truth : residual(a, b, x, r);
+  for (int c = 0; c < 2; ++c)
+    result.residual = std::max(result.residual, std::sqrt(rr[c]) / std::sqrt(std::max(bb[c], 1e-300)));
+  result.converged = result.residual <= settings.tolerance;
+  return result;
+}
+
+}  // namespace basinmesh::smoothing

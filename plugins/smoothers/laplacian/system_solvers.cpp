@@ -1,0 +1,141 @@
+// The linear solvers of smoothers.laplacian, all on the same HorizonSystem: sparse direct
+// (CHOLMOD supernodal Cholesky, or Eigen's simplicial LDLT; LU when not symmetric),
+// Gauss-Seidel (the paper's), incomplete-Cholesky CG and the structured multigrid.
+#include "horizon_system.hpp"
+#include "structured_multigrid.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include <algorithm>
+
+namespace basinmesh::smoothing {
+namespace {
+
+// The free rows of the stencil as a sparse matrix over the unknowns, numbered row by row.
+struct SparseSystem {
+  Eigen::SparseMatrix<double> a;
+  Eigen::MatrixXd rhs, x0;
+  std::vector<std::size_t> node;  // stencil index of every unknown
+};
+
+SparseSystem sparse_system(const HorizonSystem& s) {
+  const GridStencil& st = s.stencil;
+  std::vector<std::int64_t> unknown(st.size(), -1);
+  SparseSystem out;
+  for (std::size_t v = 0; v < st.size(); ++v)
+    if (st.free[v]) {
+      unknown[v] = static_cast<std::int64_t>(out.node.size());
+      out.node.push_back(v);
+    }
+  const auto n = static_cast<Eigen::Index>(out.node.size());
+  out.rhs.resize(n, 2);
+  out.x0.resize(n, 2);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(out.node.size() * 9);
+  for (Eigen::Index u = 0; u < n; ++u) {
+    const std::size_t v = out.node[static_cast<std::size_t>(u)];
+    for (int c = 0; c < 2; ++c) {
+      out.rhs(u, c) = s.rhs[v][c];
+      out.x0(u, c) = s.start[v][c];
+    }
+    for (int d = 0; d < 8; ++d)
+      if (const double value = st.a[v][1 + d]; value != 0)
+        entries.emplace_back(u, unknown[v + static_cast<std::size_t>(st.offset(d))], value);
+    entries.emplace_back(u, u, st.a[v][0]);
+  }
+  out.a.resize(n, n);
+  out.a.setFromTriplets(entries.begin(), entries.end());
+  return out;
+}
+
+Eigen::MatrixXd simplicial_ldlt(const Eigen::SparseMatrix<double>& a, const Eigen::MatrixXd& rhs) {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(a);
+  return ldlt.solve(rhs);
+}
+
+Eigen::MatrixXd sparse_solve(const SparseSystem& s, const HorizonSystem& system, const SmoothSettings& settings,
+                             SmoothReport& report) {
+  const auto& a = s.a;
+  const auto& rhs = s.rhs;
+  const auto& x0 = s.x0;
+  const double r0 = std::max((rhs - a * x0).norm(), 1e-300);
+  Eigen::MatrixXd x = x0;
+  if (settings.solver == Solver::direct || settings.solver == Solver::eigen_ldlt) {
+    if (!system.symmetric) {
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(a);
+      x = lu.solve(rhs);
+    } else if (settings.solver == Solver::eigen_ldlt) {
+      x = simplicial_ldlt(a, rhs);
+    } else {
+      Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(a);
+      // Not positive definite (unclamped negative weights can do that): LDLT as before.
+      x = llt.info() == Eigen::Success ? Eigen::MatrixXd(llt.solve(rhs)) : simplicial_ldlt(a, rhs);
+    }
+  } else if (settings.solver == Solver::conjugate_gradient) {
+    for (int c = 0; c < 2; ++c) {
+      if (system.symmetric) {
+        Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                                 Eigen::IncompleteCholesky<double>>
+            cg(a);
+        cg.setTolerance(settings.tolerance);
+        x.col(c) = cg.solveWithGuess(rhs.col(c), x0.col(c));
+        report.iterations += static_cast<std::size_t>(cg.iterations());
+      } else {
+        Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicg(a);
+        bicg.setTolerance(settings.tolerance);
+        x.col(c) = bicg.solveWithGuess(rhs.col(c), x0.col(c));
+        report.iterations += static_cast<std::size_t>(bicg.iterations());
+      }
+    }
+  } else {  // Gauss-Seidel, stopped on the true residual (max move per sweep stops far too early)
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> rows(a);
+    for (int sweep = 1; sweep <= settings.max_sweeps; ++sweep) {
+      for (Eigen::Index r = 0; r < rows.outerSize(); ++r) {
+        double diagonal = 0;
+        std::array<double, 2> sum{rhs(r, 0), rhs(r, 1)};
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, r); it; ++it) {
+          if (it.col() == r) {
+            diagonal = it.value();
+            continue;
+          }
+          sum[0] -= it.value() * x(it.col(), 0);
+          sum[1] -= it.value() * x(it.col(), 1);
+        }
+        x(r, 0) = sum[0] / diagonal;
+        x(r, 1) = sum[1] / diagonal;
+      }
+      ++report.iterations;
+      if (sweep % 10 == 0 && (rhs - a * x).norm() <= settings.tolerance * std::max(rhs.norm(), r0)) break;
+    }
+  }
+  // Relative to the right-hand side: the start may already be close to the solution.
+  report.residual = std::max(report.residual, (rhs - a * x).norm() / std::max(rhs.norm(), 1e-300));
+  return x;
+}
+
+}  // namespace
+
+GridField solve_system(const HorizonSystem& system, const SmoothSettings& settings, SmoothReport& report) {
+  GridField x = system.start;
+  if (system.unknowns == 0) return x;
+  if (settings.solver == Solver::multigrid) {
+    MultigridSettings mg;
+    mg.tolerance = settings.tolerance;
+    mg.symmetric = system.symmetric;
+    const MultigridResult result = solve_multigrid(system.stencil, system.rhs, x, mg);
+    report.iterations += result.iterations;
+    report.residual = std::max(report.residual, result.residual);
+    return x;
+  }
+  const SparseSystem s = sparse_system(system);
+  const Eigen::MatrixXd solution = sparse_solve(s, system, settings, report);
+  for (std::size_t u = 0; u < s.node.size(); ++u)
+    for (int c = 0; c < 2; ++c) x[s.node[u]][c] = solution(static_cast<Eigen::Index>(u), c);
+  return x;
+}
+
+}  // namespace basinmesh::smoothing
