@@ -1,6 +1,7 @@
 # The mesher end to end, judged by an independent checker written apart from it. The end-to-end
-# tests are split in three so that they run side by side (and stay short under the sanitizers).
+# tests are split in four so that they run side by side (and stay short under the sanitizers).
 basinmesh_add_python_test(mesh_checker_selftest mesher/mesh_checker_selftest.py)
 basinmesh_add_python_test(cgm_synthetic mesher/cgm_test.py -k synthetic)
 basinmesh_add_python_test(cgm_models mesher/cgm_test.py -k modelA -k models)
-basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoothing -k aligned)
+basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoothing)
+basinmesh_add_python_test(cgm_alignment mesher/cgm_test.py -k aligned)

@@ -2,6 +2,7 @@
 (mesh_checker.py: corner Jacobians, face matching, exact volumes) and read back by meshio."""
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -277,16 +278,24 @@ class Mesher(unittest.TestCase):
         import json
 
         wf = (SOURCE / "workflows" / "cgm-optimised.yaml").read_text()
-        for name, tilt in (("modelA1", 0.05), ("modelA2", None)):
-            out, report = self.tmp / f"{name}.vtu", self.tmp / f"{name}.json"
+        cases = (("modelA1", 0.05, "constant", "fixed"), ("modelA1", 1e-3, "dichotomy", "fixed"),
+                 ("modelA2", None, "constant", "fixed"), ("modelA2", None, "dichotomy", "free"))
+        iterations = {}
+        for name, tilt, rule, neighbours in cases:
+            out, report = self.tmp / f"{name}-{rule}.vtu", self.tmp / f"{name}-{rule}.json"
             text = wf + f"  report: {{ type: writers.quality, in: {{ report: quality.report }}, params: {{ path: {report} }} }}\n"
-            r = self.run_text(text, "--set", f"read.path={self.ringmesh(name)}", "--set", f"write.path={out}")
+            r = self.run_text(text, "--set", f"read.path={self.ringmesh(name)}", "--set", f"write.path={out}",
+                              "--set", f"align.step_rule={rule}", "--set", f"smooth.fault_neighbours={neighbours}")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.check(out, BOX_VOLUME, 1e-3)
             metrics = {m["name"]: m for m in json.loads(report.read_text())["metrics"]}
+            iterations[(name, rule)] = int(re.search(r"align: (\d+) iterations", r.stderr).group(1))
             if tilt is not None:
                 self.assertLess(metrics["column_tilt"]["max"], tilt)
                 self.assertGreater(metrics["orthogonality"]["min"], 0.9)
+        # The paper's variable step (dichotomy) needs fewer iterations than its constant q = 0.5.
+        for name in ("modelA1", "modelA2"):
+            self.assertLess(iterations[(name, "dichotomy")], iterations[(name, "constant")], name)
 
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {

@@ -54,7 +54,8 @@ class SystemBuilder {
         const std::size_t v = grids_.node(i, j), at = s.stencil.at(i, j);
         s.start[at] = s.rhs[at] = {g_.xyz[v][0], g_.xyz[v][1]};
         // A node with no weight at all has nothing to move towards: it stays.
-        s.stencil.free[at] = !(g_.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) && !next_to_fault(i, j) &&
+        s.stencil.free[at] = !(g_.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) &&
+                             (settings_.free_fault_neighbours || !next_to_fault(i, j)) &&
                              w[v] != std::array<double, 8>{};
       }
     // Free rows: the weighted mean of the neighbours.
@@ -85,8 +86,8 @@ class SystemBuilder {
   }
 
  private:
-  // Nodes beside a fault path stay: the cells on a fault pillar are cut into pieces whose shape
-  // the assembler checks, and moving their inner corners could fold them.
+  // Nodes beside a fault path stay unless asked: the cells on a fault pillar are cut into pieces
+  // whose shape the assembler checks, and moving their inner corners could fold them.
   [[nodiscard]] bool next_to_fault(std::uint32_t i, std::uint32_t j) const {
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {

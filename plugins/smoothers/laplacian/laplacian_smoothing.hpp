@@ -1,7 +1,7 @@
 #pragma once
 // smoothers.laplacian (seed 000 §1.2): every horizon's interior nodes moved in
 // plan to the solution of a Dirichlet Laplace problem (border, fault-path
-// nodes and their neighbours fixed), with weights from the reference triangulation of the grid,
+// nodes, and unless asked their neighbours, fixed), with weights from the reference triangulation of the grid,
 // then put back on their own horizon, inside their own fault block, straight
 // below or above the new plan position.
 //
@@ -25,11 +25,12 @@ enum class Solver { direct, gauss_seidel, conjugate_gradient, multigrid, eigen_l
 struct SmoothSettings {
   Weights weights = Weights::cotangent;
   Solver solver = Solver::direct;
-  bool clamp_negative = true;  // cotangent weights below 0 set to 0 (the Laplacian stays an M-matrix)
-  bool both_diagonals = true;  // each quad's two triangulations averaged, so no diagonal is favoured
-  double tolerance = 1e-8;     // relative residual for the iterative solvers
-  int max_sweeps = 100000;     // Gauss-Seidel
-  int threads = 1;             // horizons in parallel; the result does not depend on it
+  bool clamp_negative = true;          // cotangent weights below 0 set to 0 (the Laplacian stays an M-matrix)
+  bool both_diagonals = true;          // each quad's two triangulations averaged, so no diagonal is favoured
+  bool free_fault_neighbours = false;  // the nodes beside a fault path move too (the assembler checks the cut cells)
+  double tolerance = 1e-8;             // relative residual for the iterative solvers
+  int max_sweeps = 100000;             // Gauss-Seidel
+  int threads = 1;                     // horizons in parallel; the result does not depend on it
 };
 
 struct SmoothReport {

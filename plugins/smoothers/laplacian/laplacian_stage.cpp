@@ -33,6 +33,10 @@ class LaplacianSmoother final : public Stage {
         .choices({"direct", "gauss_seidel", "conjugate_gradient", "multigrid", "eigen_ldlt"})
         .param<bool>("clamp_negative", true, "set negative cotangent weights to 0")
         .param<bool>("both_diagonals", true, "average each quad's two triangulations")
+        .param<std::string>("fault_neighbours", "fixed",
+                            "the nodes beside a fault path: fixed (safe: the cut cells keep their inner corners) or "
+                            "free (smoothed too; on modelA2 the worst hexahedron goes from 0.038 to 0.059)")
+        .choices({"fixed", "free"})
         .param<double>("tolerance", 1e-8, "relative residual the iterative solvers reach")
         .range(1e-14, 1e-1)
         .param<std::int64_t>("max_sweeps", 100000, "Gauss-Seidel sweeps at most")
@@ -54,6 +58,7 @@ class LaplacianSmoother final : public Stage {
                                                        : Solver::eigen_ldlt;
     settings.clamp_negative = p.boolean("clamp_negative");
     settings.both_diagonals = p.boolean("both_diagonals");
+    settings.free_fault_neighbours = p.string("fault_neighbours") == "free";
     settings.tolerance = p.real("tolerance");
     settings.max_sweeps = static_cast<int>(p.integer("max_sweeps"));
     settings.threads = ctx.threads();
