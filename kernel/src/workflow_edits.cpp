@@ -102,6 +102,14 @@ void expand(Workflow& workflow, Variation variation, const Registry& registry, D
       return;
     }
   }
+  for (const auto& p : varied->params)
+    if (p.name == variation.param && p.from_command_line) {
+      diagnostics.error("conflict", p.where,
+                        "--set " + variation.stage + "." + variation.param + " and a " + what + " cannot both apply",
+                        "drop the --set, or the variation (" + variation.where.file + ":" +
+                            std::to_string(variation.where.line) + ")");
+      return;
+    }
   const auto members = downstream_of(workflow, variation.stage);
   std::vector<WorkflowStage> stages;
   for (const auto& s : workflow.stages) {

@@ -114,6 +114,15 @@ TEST_F(WorkflowEdits, VaryExplainsWhatItCannotDo) {
             "  hint: every value must differ after labelling (a.1)\n");
 }
 
+TEST_F(WorkflowEdits, ASetOfAVariedParameterIsAConflict) {
+  auto wf = parse(std::string(kChain) + "vary: { rename.label: [a, b] }\n");
+  Diagnostics d;
+  apply_override(wf, "rename.label=z", 1, d);
+  EXPECT_EQ(run(wf, d),
+            "--set:1:1: error[conflict]: --set rename.label and a variation of rename.label cannot both apply\n"
+            "  hint: drop the --set, or the variation (wf.yaml:8)\n");
+}
+
 TEST(VariantLabel, IsSafeInIdsAndFileNames) {
   RawValue v;
   v.items = {"0.5"};
