@@ -139,6 +139,7 @@ GridStack smooth_laplacian(const GridStack& grids, const SmoothSettings& setting
     report.kept += r.kept;
     report.backtracks += r.backtracks;
     report.iterations += r.iterations;
+    report.fallbacks += r.fallbacks;
     report.residual = std::max(report.residual, r.residual);
   }
   return out;

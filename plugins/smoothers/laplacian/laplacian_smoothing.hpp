@@ -24,7 +24,7 @@ enum class Solver { direct, gauss_seidel, conjugate_gradient, multigrid, eigen_l
 
 struct SmoothSettings {
   Weights weights = Weights::cotangent;
-  Solver solver = Solver::direct;
+  Solver solver = Solver::multigrid;
   bool clamp_negative = true;          // cotangent weights below 0 set to 0 (the Laplacian stays an M-matrix)
   bool both_diagonals = true;          // each quad's two triangulations averaged, so no diagonal is favoured
   bool free_fault_neighbours = false;  // the nodes beside a fault path move too (the assembler checks the cut cells)
@@ -39,6 +39,7 @@ struct SmoothReport {
   std::size_t kept = 0;              // nodes whose new plan position is off their block: left where they were
   std::size_t backtracks = 0;        // step halvings to keep every quad unfolded
   std::size_t iterations = 0;        // sweeps or iterations, summed over horizons
+  std::size_t fallbacks = 0;         // horizons where the multigrid did not converge and the direct solve ran
   double residual = 0;               // the largest final relative residual
 };
 

@@ -3,6 +3,8 @@
 
 #include <basinmesh/plugin.hpp>
 
+#include <cstdio>
+
 namespace basinmesh::smoothing {
 
 class LaplacianSmoother final : public Stage {
@@ -29,7 +31,9 @@ class LaplacianSmoother final : public Stage {
         .output<GridStack>("grids", "the same grids, interiors smoothed")
         .param<std::string>("weights", "cotangent", "edge weights")
         .choices({"uniform", "cotangent", "mean_value"})
-        .param<std::string>("solver", "direct", "linear solver")
+        .param<std::string>("solver", "multigrid",
+                            "linear solver (multigrid: the fastest, deterministic by construction; it falls back to "
+                            "direct on a horizon where it does not converge)")
         .choices({"direct", "gauss_seidel", "conjugate_gradient", "multigrid", "eigen_ldlt"})
         .param<bool>("clamp_negative", true, "set negative cotangent weights to 0")
         .param<bool>("both_diagonals", true, "average each quad's two triangulations")
@@ -64,8 +68,11 @@ class LaplacianSmoother final : public Stage {
     settings.threads = ctx.threads();
     SmoothReport report;
     auto grids = smooth_laplacian(*ctx.in<GridStack>("grids"), settings, report);
+    char residual[32];
+    std::snprintf(residual, sizeof residual, "%.3g", report.residual);
     ctx.info(std::to_string(report.moved) + " nodes smoothed (" + weights + ", " + solver + ", " +
-             std::to_string(report.iterations) + " iterations, relative residual " + std::to_string(report.residual) +
+             std::to_string(report.iterations) + " iterations, relative residual " + residual +
+             (report.fallbacks ? ", " + std::to_string(report.fallbacks) + " horizons solved directly instead" : "") +
              "), " + std::to_string(report.negative_weights) + " negative weights" +
              (settings.clamp_negative ? " clamped" : " kept") + ", " + std::to_string(report.backtracks) +
              " step halvings, " + std::to_string(report.kept) + " nodes left in place (off their block)");

@@ -128,11 +128,17 @@ GridField solve_system(const HorizonSystem& system, const SmoothSettings& settin
     mg.symmetric = system.symmetric;
     const MultigridResult result = solve_multigrid(system.stencil, system.rhs, x, mg);
     report.iterations += result.iterations;
-    report.residual = std::max(report.residual, result.residual);
-    return x;
+    if (result.converged) {
+      report.residual = std::max(report.residual, result.residual);
+      return x;
+    }
+    ++report.fallbacks;  // a fixed-node pattern it cannot handle: the direct solve always can
+    x = system.start;
   }
+  SmoothSettings direct = settings;
+  if (settings.solver == Solver::multigrid) direct.solver = Solver::direct;
   const SparseSystem s = sparse_system(system);
-  const Eigen::MatrixXd solution = sparse_solve(s, system, settings, report);
+  const Eigen::MatrixXd solution = sparse_solve(s, system, direct, report);
   for (std::size_t u = 0; u < s.node.size(); ++u)
     for (int c = 0; c < 2; ++c) x[s.node[u]][c] = solution(static_cast<Eigen::Index>(u), c);
   return x;
