@@ -56,6 +56,9 @@ WorkflowStage clone_for(const WorkflowStage& stage, const std::string& label, co
       if (members.count(r.stage)) r.stage += "@" + label;
   const auto* entry = registry.find(stage.type);
   if (!entry) return copy;  // validation reports the unknown type
+  // A reader's path is read, and every branch may read the same file; other stages' paths are written.
+  const std::string_view kind = entry->descriptor.kind();
+  if (kind == "readers" || kind == "sources") return copy;
   for (const auto& spec : entry->descriptor.params()) {
     if (spec.type != ParamType::path) continue;
     auto bound = std::find_if(copy.params.begin(), copy.params.end(),

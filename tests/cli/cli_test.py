@@ -136,6 +136,19 @@ class Command(unittest.TestCase):
                       "its output 'model' (basinmesh.BasinModel@1), and no connected input of that type can pass "
                       "through", r.stderr)
 
+    def test_vary_labels_written_paths_not_read_ones(self):
+        grid = SOURCE.parent / "shared" / "data" / "xtgeo" / "reek_sim_grid_mapaxes.grdecl"
+        if not grid.exists():
+            self.skipTest(f"{grid} is not beside the checkout")
+        wf = self.tmp / "g.yaml"
+        wf.write_text("basinmesh: 1\nstages:\n"
+                      f"  read: {{ type: readers.grdecl, params: {{ path: {grid} }} }}\n"
+                      "  write: { type: writers.vtu, in: { mesh: read.mesh }, params: { path: g.vtu } }\n")
+        r = run("run", str(wf), "--vary", "read.apply_mapaxes=false,true", "-q")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(sorted(p.name for p in self.tmp.glob("*.vtu")), ["g.false.vtu", "g.true.vtu"])
+        self.assertNotEqual((self.tmp / "g.false.vtu").read_bytes(), (self.tmp / "g.true.vtu").read_bytes())
+
     def test_failing_stage_exits_1_naming_it(self):
         r = run("run", str(VALID / "failing.yaml"), "--set", "write.path=" + str(self.tmp / "f.name"),
                 env_plugins=[PLUGINS / "testing"])

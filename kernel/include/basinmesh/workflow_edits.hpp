@@ -4,7 +4,7 @@
 //
 //   --skip smooth                 smooth's consumers read what smooth read (same data type)
 //   --vary smooth.weights=a,b     smooth and everything downstream of it once per value, as
-//                                 smooth@a, assemble@a, ... (paths get .a before the extension);
+//                                 smooth@a, assemble@a, ... (written paths get .a before the extension);
 //                                 a stage that reads them through a list port (compare: [quality.report])
 //                                 reads every variant instead: that is where the branches meet.
 #include <basinmesh/registry.hpp>
