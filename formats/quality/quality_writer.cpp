@@ -3,8 +3,6 @@
 #include <basinmesh/data/quality_report.hpp>
 #include <basinmesh/plugin.hpp>
 
-#include <fstream>
-
 namespace basinmesh {
 
 class QualityWriter final : public Stage {
@@ -26,13 +24,7 @@ class QualityWriter final : public Stage {
     const std::string ext = path.extension().string();
     if (ext != ".json" && ext != ".csv")
       throw std::invalid_argument(path.string() + ": expected a .json or .csv extension, found '" + ext + "'");
-    AtomicFile file(path);
-    {
-      std::ofstream out(file.temporary(), std::ios::binary);
-      out << (ext == ".json" ? report->to_json() : report->to_csv());
-      if (!out) throw std::runtime_error(path.string() + ": cannot write");
-    }
-    file.commit();
+    AtomicFile::write(path, ext == ".json" ? report->to_json() : report->to_csv());
     ctx.info("wrote " + path.string() + ": " + std::to_string(report->metrics.size()) + " metrics");
   }
 };

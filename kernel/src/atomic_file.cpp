@@ -1,6 +1,7 @@
 #include <basinmesh/atomic_file.hpp>
 
 #include <atomic>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -45,6 +46,16 @@ void AtomicFile::commit() {
   std::filesystem::rename(temporary_, target_, ec);
   if (ec) throw std::runtime_error("cannot write " + target_.string() + ": " + ec.message());
   committed_ = true;
+}
+
+void AtomicFile::write(const std::filesystem::path& target, std::string_view text) {
+  AtomicFile file(target);
+  {
+    std::ofstream out(file.temporary(), std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(target.string() + ": cannot write");
+  }
+  file.commit();
 }
 
 }  // namespace basinmesh

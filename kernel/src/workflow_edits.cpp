@@ -15,12 +15,6 @@ std::vector<std::string> stage_ids(const Workflow& workflow) {
   return ids;
 }
 
-const PortSpec* find_port(const std::vector<PortSpec>& ports, const std::string& name) {
-  for (const auto& p : ports)
-    if (p.name == name) return &p;
-  return nullptr;
-}
-
 // out/mesh.vtu -> out/mesh.uniform.vtu: variants never write the same file.
 std::string with_label(const std::string& path, const std::string& label) {
   const std::filesystem::path p(path);
@@ -190,7 +184,7 @@ void skip_stage(Workflow& workflow, const Registry& registry, const std::string&
     for (const auto& b : s.inputs)
       for (const auto& r : b.refs)
         if (r.stage == id && !stand_in.count(r.port)) {
-          const PortSpec* out = find_port(d.outputs(), r.port);
+          const PortSpec* out = d.output(r.port);
           diagnostics.error("cannot-skip", at,
                             "cannot skip stage '" + id + "' (" + d.id() + "): stage '" + s.id + "' reads its output '" +
                                 r.port + "'" + (out ? " (" + out->type_name + ")" : std::string()) +

@@ -14,7 +14,7 @@
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 
 #include <chrono>
-#include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -81,25 +81,21 @@ void BM_Sweep(benchmark::State& state) {
 }
 BENCHMARK(BM_Sweep)->Arg(1000)->Unit(benchmark::kMillisecond);
 
-// The paper's method: Gauss-Seidel sweeps from the Coons grid until the true relative residual is
-// 1e-8 (checked every 10 sweeps).
+// The paper's method as the stage runs it: Gauss-Seidel sweeps from the Coons grid until the
+// true relative residual is 1e-8 (checked every 10 sweeps).
 void BM_GaussSeidelToTolerance(benchmark::State& state) {
   const HorizonSystem& s = problem(static_cast<std::uint32_t>(state.range(0)), Weights::cotangent).system;
-  const Pair bb = squared_norms(s.stencil, s.rhs);
-  std::size_t sweeps = 0;
-  double relative = 0;
+  SmoothSettings settings;
+  settings.solver = Solver::gauss_seidel;
+  settings.max_sweeps = std::numeric_limits<int>::max();
+  SmoothReport report;
   for (auto _ : state) {
-    GridField x = s.start, r = s.stencil.field();
-    for (sweeps = 1;; ++sweeps) {
-      gauss_seidel_sweep(s.stencil, s.rhs, x);
-      if (sweeps % 10 != 0) continue;
-      const Pair rr = residual(s.stencil, s.rhs, x, r);
-      relative = std::max(std::sqrt(rr[0] / bb[0]), std::sqrt(rr[1] / bb[1]));
-      if (relative <= 1e-8) break;
-    }
+    report = {};
+    GridField x = solve_system(s, settings, report);
+    benchmark::DoNotOptimize(x.data());
   }
-  state.counters["sweeps"] = static_cast<double>(sweeps);
-  state.counters["residual"] = relative;
+  state.counters["sweeps"] = static_cast<double>(report.iterations);
+  state.counters["residual"] = report.residual;
 }
 BENCHMARK(BM_GaussSeidelToTolerance)->Arg(125)->Arg(250)->Unit(benchmark::kSecond);
 

@@ -5,6 +5,7 @@
 #include <basinmesh/export.hpp>
 
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 namespace basinmesh {
@@ -21,6 +22,8 @@ class BASINMESH_API AtomicFile {
   [[nodiscard]] const std::filesystem::path& target() const { return target_; }
   // Renames the temporary onto the target; throws when the temporary is missing.
   void commit();
+  // The whole of `text` as the target, through a temporary; throws "PATH: cannot write".
+  static void write(const std::filesystem::path& target, std::string_view text);
 
  private:
   std::filesystem::path target_, temporary_;

@@ -7,21 +7,9 @@
 #include <basinmesh/plugin.hpp>
 
 #include <filesystem>
-#include <fstream>
 
 namespace basinmesh::compare {
 namespace {
-
-// Both files go through a temporary, so a failed run leaves neither half-written.
-void write_atomically(const std::filesystem::path& path, const std::string& text) {
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.temporary(), std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(path.string() + ": cannot write");
-  }
-  file.commit();
-}
 
 bool is_html(const std::filesystem::path& path) { return path.extension() == ".html" || path.extension() == ".htm"; }
 
@@ -68,9 +56,9 @@ class CompareAnalyzer final : public Stage {
     if (!is_html(path)) throw std::invalid_argument(path.string() + ": expected an .html extension");
     auto json_path = path;
     json_path.replace_extension(".json");
-    write_atomically(path, comparison_html(c, "Comparison of " + std::to_string(labels.size()) + " variants (" +
-                                                  std::string(ctx.stage_id()) + ")"));
-    write_atomically(json_path, comparison_json(c));
+    AtomicFile::write(path, comparison_html(c, "Comparison of " + std::to_string(labels.size()) + " variants (" +
+                                                   std::string(ctx.stage_id()) + ")"));
+    AtomicFile::write(json_path, comparison_json(c));
 
     for (std::size_t v = 0; v < labels.size(); ++v)
       ctx.info(labels[v] + (v == c.baseline ? " (baseline)" : "") + ": best in " + std::to_string(c.wins[v]) + " of " +

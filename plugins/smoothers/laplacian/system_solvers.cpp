@@ -1,6 +1,6 @@
 // The linear solvers of smoothers.laplacian, all on the same HorizonSystem: sparse direct
 // (CHOLMOD supernodal Cholesky, or Eigen's simplicial LDLT; LU when not symmetric),
-// Gauss-Seidel (the paper's), incomplete-Cholesky CG and the structured multigrid.
+// Gauss-Seidel (the paper's, on the stencil), incomplete-Cholesky CG and the structured multigrid.
 #include "horizon_system.hpp"
 #include "structured_multigrid.hpp"
 
@@ -11,6 +11,7 @@
 #include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <cmath>
 
 namespace basinmesh::smoothing {
 namespace {
@@ -57,12 +58,28 @@ Eigen::MatrixXd simplicial_ldlt(const Eigen::SparseMatrix<double>& a, const Eige
   return ldlt.solve(rhs);
 }
 
+// The paper's Gauss-Seidel, on the stencil itself (the sweep basinmesh_bench's BM_Sweep times),
+// stopped on the true residual: the largest move per sweep stops far too early (PITFALLS P3).
+GridField gauss_seidel(const HorizonSystem& s, const SmoothSettings& settings, SmoothReport& report) {
+  const auto norm = [](const Pair& squares) { return std::sqrt(squares[0] + squares[1]); };
+  GridField x = s.start, r = s.stencil.field();
+  const double b = norm(squared_norms(s.stencil, s.rhs));
+  const double bound = settings.tolerance * std::max(b, norm(residual(s.stencil, s.rhs, x, r)));
+  for (int sweep = 1; sweep <= settings.max_sweeps; ++sweep) {
+    gauss_seidel_sweep(s.stencil, s.rhs, x);
+    ++report.iterations;
+    if (sweep % 10 == 0 && norm(residual(s.stencil, s.rhs, x, r)) <= bound) break;
+  }
+  // Relative to the right-hand side: the start may already be close to the solution.
+  report.residual = std::max(report.residual, norm(residual(s.stencil, s.rhs, x, r)) / std::max(b, 1e-300));
+  return x;
+}
+
 Eigen::MatrixXd sparse_solve(const SparseSystem& s, const HorizonSystem& system, const SmoothSettings& settings,
                              SmoothReport& report) {
   const auto& a = s.a;
   const auto& rhs = s.rhs;
   const auto& x0 = s.x0;
-  const double r0 = std::max((rhs - a * x0).norm(), 1e-300);
   Eigen::MatrixXd x = x0;
   if (settings.solver == Solver::direct || settings.solver == Solver::eigen_ldlt) {
     if (!system.symmetric) {
@@ -91,26 +108,6 @@ Eigen::MatrixXd sparse_solve(const SparseSystem& s, const HorizonSystem& system,
         report.iterations += static_cast<std::size_t>(bicg.iterations());
       }
     }
-  } else {  // Gauss-Seidel, stopped on the true residual (max move per sweep stops far too early)
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> rows(a);
-    for (int sweep = 1; sweep <= settings.max_sweeps; ++sweep) {
-      for (Eigen::Index r = 0; r < rows.outerSize(); ++r) {
-        double diagonal = 0;
-        std::array<double, 2> sum{rhs(r, 0), rhs(r, 1)};
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(rows, r); it; ++it) {
-          if (it.col() == r) {
-            diagonal = it.value();
-            continue;
-          }
-          sum[0] -= it.value() * x(it.col(), 0);
-          sum[1] -= it.value() * x(it.col(), 1);
-        }
-        x(r, 0) = sum[0] / diagonal;
-        x(r, 1) = sum[1] / diagonal;
-      }
-      ++report.iterations;
-      if (sweep % 10 == 0 && (rhs - a * x).norm() <= settings.tolerance * std::max(rhs.norm(), r0)) break;
-    }
   }
   // Relative to the right-hand side: the start may already be close to the solution.
   report.residual = std::max(report.residual, (rhs - a * x).norm() / std::max(rhs.norm(), 1e-300));
@@ -122,6 +119,7 @@ Eigen::MatrixXd sparse_solve(const SparseSystem& s, const HorizonSystem& system,
 GridField solve_system(const HorizonSystem& system, const SmoothSettings& settings, SmoothReport& report) {
   GridField x = system.start;
   if (system.unknowns == 0) return x;
+  if (settings.solver == Solver::gauss_seidel) return gauss_seidel(system, settings, report);
   if (settings.solver == Solver::multigrid) {
     MultigridSettings mg;
     mg.tolerance = settings.tolerance;
