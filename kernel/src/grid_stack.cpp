@@ -1,6 +1,8 @@
 #include <basinmesh/data/grid_stack.hpp>
 
 #include <algorithm>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 namespace basinmesh {
@@ -92,6 +94,38 @@ const Vec3& copy_xyz(const HorizonGrid& grid, std::size_t node, std::uint8_t cop
 
 std::int32_t copy_block(const HorizonGrid& grid, std::size_t node, std::uint8_t copy) {
   return copy == 0 ? grid.block[node] : find_copy(grid, node, copy).block;
+}
+
+bool fault_walls_move(const GridStack& grids) {
+  // Walls that only grow or shrink along one chain (a fault tip moving between horizons) still
+  // meet on pillars; a fault whose walls over all horizons are not one chain moves.
+  const std::size_t nf = grids.model->faults.size();
+  std::vector<std::map<std::size_t, std::set<std::size_t>>> next(nf);
+  for (const auto& g : grids.horizons)
+    for (std::uint32_t j = 0; j < grids.nj; ++j)
+      for (std::uint32_t i = 0; i < grids.ni; ++i) {
+        const std::size_t n = grids.node(i, j);
+        for (int e = 0; e < 4; ++e) {
+          const std::int16_t f = g.edge_fault[n][e];
+          if (f < 0 || static_cast<std::size_t>(f) >= nf) continue;
+          const std::size_t a = e == kAntiDiagonal ? grids.node(i + 1, j) : n;
+          const std::size_t b = e == kEast       ? grids.node(i + 1, j)
+                                : e == kNorth    ? grids.node(i, j + 1)
+                                : e == kDiagonal ? grids.node(i + 1, j + 1)
+                                                 : grids.node(i, j + 1);
+          next[static_cast<std::size_t>(f)][a].insert(b);
+          next[static_cast<std::size_t>(f)][b].insert(a);
+        }
+      }
+  for (const auto& fault : next) {
+    std::size_t ends = 0;
+    for (const auto& [n, to] : fault) {
+      if (to.size() > 2) return true;
+      ends += to.size() == 1 ? 1 : 0;
+    }
+    if (ends > 2) return true;
+  }
+  return false;
 }
 
 }  // namespace basinmesh

@@ -308,9 +308,85 @@ class Mesher(unittest.TestCase):
             r = subprocess.run([BIN, "mesh", str(self.ringmesh(name)), str(out)], capture_output=True, text=True)
             self.assertEqual(r.returncode, 1, name)
             self.assertIn(message, r.stderr, name)
-            self.assertRegex(r.stderr, "not supported yet|does not make yet", name)
+            self.assertRegex(r.stderr, "not supported yet|try other cells, or placement: per_horizon", name)
             self.assertFalse(out.exists(), name)
 
+
+
+class FaultBands(unittest.TestCase):
+    """matchers.nearest placement: per_horizon (the paper's): each horizon's fault path on its own
+    nearest grid line, so the walls move between horizons and the columns stay vertical; the
+    columns a fault crosses inside a layer are filled by TetGen (assemblers.columns' fault bands)."""
+
+    setUp, tearDown, run_text, check, ringmesh = Mesher.setUp, Mesher.tearDown, Mesher.run_text, Mesher.check, Mesher.ringmesh
+
+    def layers_and_sides(self, vtu, faults, thicknesses):
+        """Every cell between its own two horizons on its own side of each (north-south, planar)
+        fault, and one block per side: computed from the synthetic basin's definition."""
+        import meshio
+        import numpy as np
+
+        m = meshio.read(vtu)
+        tops = -1000.0 - np.concatenate([[0.0], np.cumsum(thicknesses)])
+        for b, block in enumerate(m.cells):
+            centres = m.points[block.data].mean(axis=1)
+            layer = m.cell_data["layer"][b].astype(int)
+            shift = np.zeros(len(centres))
+            for x, _, _, dip, throw in faults:
+                trace = x + (-1000.0 - centres[:, 2]) / math.tan(math.radians(dip))
+                shift -= np.where(centres[:, 0] > trace, throw, 0.0)  # the hanging wall, east of the trace
+            lo, hi = tops[layer + 1] + shift, tops[layer] + shift
+            outside = np.flatnonzero((centres[:, 2] < lo - 1e-6) | (centres[:, 2] > hi + 1e-6))
+            self.assertEqual(len(outside), 0, f"{block.type} cells outside their layer: {centres[outside[:3]]}")
+
+    def mesh_in_bands(self, faults, volume, rtol):
+        """sources.synthetic (4 layers, flat) meshed with placement per_horizon; the checker's statistics."""
+        out = self.tmp / "mesh.vtu"
+        r = self.run_text(synthetic(out, faults, (250, 300, 200, 350), fold=0).replace(
+            "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
+            "params: { placement: per_horizon }"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("in fault bands", r.stderr)
+        return out, self.check(out, volume, rtol)
+
+    def test_bands_dipping_fault_vertical_columns_exact_volume(self):
+        faults = [(5000, 3000, 0, 60, 120)]
+        out, report = self.mesh_in_bands(faults, synthetic_volume(faults, (250, 300, 200, 350)), 1e-9)
+        # Away from the fault every column is vertical: the hexahedra are perfect boxes.
+        self.assertGreater(report["cells_by_type"]["hexahedron"], 5000)
+        self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.999)
+        self.assertGreater(report["cells_by_type"]["tetra"], 0)
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.9)
+        self.layers_and_sides(out, faults, (250, 300, 200, 350))
+
+    def test_bands_oblique_fault(self):
+        # The heave strip is 6000 / cos(20 deg) long across the box.
+        heave = 120 / math.tan(math.radians(60)) * 6000 / math.cos(math.radians(20))
+        _, report = self.mesh_in_bands([(5000, 3000, 20, 60, 120)], (60e6 - heave) * 1100, 1e-5)
+        self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.999)
+
+    def test_bands_model_a2_both_placements(self):
+        """Both placements of DESIGN.md section 1 on modelA2: valid, conforming, the box volume; per
+        horizon the hexahedra stay near-perfect (vertical columns) at the cost of the bands' tets."""
+        fractions = {}
+        for placement in ("shared", "per_horizon"):
+            out = self.tmp / placement / "a2.vtu"
+            out.parent.mkdir()
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(out), "--set",
+                                f"match.placement={placement}"], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            report = self.check(out, BOX_VOLUME, 1e-3)
+            fractions[placement] = report["hex_fraction_by_volume"]
+            if placement == "per_horizon":
+                self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.95)
+                self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.70)
+                (self.tmp / "again").mkdir()
+                again = self.tmp / "again" / "a2.vtu"
+                r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(again), "--set",
+                                    "match.placement=per_horizon", "--threads", "1"], capture_output=True, text=True)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertEqual(out.read_bytes(), again.read_bytes())
+        self.assertGreater(fractions["shared"], fractions["per_horizon"])
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result

@@ -1,12 +1,17 @@
 #include "column_assembly.hpp"
 
+#include "column_points.hpp"
+#include "fault_bands.hpp"
 #include "fault_conformity.hpp"
 #include "lip_welding.hpp"
+#include "tetgen_fill.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <unordered_map>
@@ -19,87 +24,6 @@ std::string at(const Vec3& p) {
   std::snprintf(buffer, sizeof buffer, "(%.6g, %.6g, %.6g)", p[0], p[1], p[2]);
   return buffer;
 }
-
-// A corner of a cell's plan polygon: grid offset from the quad's (i,j) and the sector it uses there.
-struct Corner {
-  std::uint32_t di, dj;
-  int sector;
-};
-using Part = std::array<Corner, 4>;  // 3 corners for a triangle (the fourth unused)
-
-constexpr Part kWhole{{{0, 0, 0}, {1, 0, 2}, {1, 1, 4}, {0, 1, 6}}};
-constexpr std::array<Part, 2> kDiagonalHalves{
-    {{{{0, 0, 0}, {1, 0, 2}, {1, 1, 5}, {}}}, {{{0, 0, 1}, {1, 1, 4}, {0, 1, 6}, {}}}}};
-constexpr std::array<Part, 2> kAntiHalves{
-    {{{{0, 0, 0}, {1, 0, 3}, {0, 1, 6}, {}}}, {{{1, 0, 2}, {1, 1, 4}, {0, 1, 7}, {}}}}};
-
-// Point ids: per horizon, per node, its copies in a row. Copies that
-// coincide (a fault without throw there) share one point.
-class PointIndex {
- public:
-  PointIndex(const GridStack& grids, VolumeMesh& mesh, double tolerance) : grids_(grids) {
-    first_.resize(grids.horizons.size());
-    alias_.resize(grids.horizons.size());
-    for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
-      const HorizonGrid& g = grids.horizons[h];
-      first_[h].resize(grids.nodes_per_horizon());
-      for (std::uint32_t j = 0; j < grids.nj; ++j)
-        for (std::uint32_t i = 0; i < grids.ni; ++i) {
-          const std::size_t n = grids.node(i, j);
-          const std::uint8_t copies = node_copy_count(grids, g, i, j);
-          first_[h][n] = static_cast<std::int64_t>(mesh.point_count());
-          std::vector<std::int64_t> ids;
-          for (std::uint8_t c = 0; c < copies; ++c) {
-            const Vec3& p = copy_xyz(g, n, c);
-            std::int64_t id = -1;
-            for (std::uint8_t e = 0; e < c && id < 0; ++e) {
-              const Vec3& q = copy_xyz(g, n, e);
-              if (std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) <= tolerance) id = ids[e];
-            }
-            if (id < 0) {
-              id = static_cast<std::int64_t>(mesh.point_count());
-              mesh.add_point(p);
-            }
-            ids.push_back(id);
-          }
-          if (copies > 1) alias_[h][n] = std::move(ids);
-        }
-    }
-  }
-  [[nodiscard]] std::int64_t id(std::size_t h, std::uint32_t i, std::uint32_t j, int sector) const {
-    const std::size_t n = grids_.node(i, j);
-    const auto it = alias_[h].find(n);
-    if (it == alias_[h].end()) return first_[h][n];
-    return it->second[node_copy(grids_, grids_.horizons[h], i, j, sector)];
-  }
-  // Every point of node n's copies over all horizons (the fault pillar).
-  [[nodiscard]] std::vector<std::int64_t> pillar(std::size_t n) const {
-    std::vector<std::int64_t> out;
-    for (std::size_t h = 0; h < alias_.size(); ++h) {
-      const auto it = alias_[h].find(n);
-      if (it == alias_[h].end())
-        out.push_back(first_[h][n]);
-      else
-        out.insert(out.end(), it->second.begin(), it->second.end());
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
-  [[nodiscard]] std::vector<std::size_t> split_nodes() const {
-    std::vector<std::size_t> out;
-    for (const auto& h : alias_)
-      for (const auto& [n, ids] : h) out.push_back(n);
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-    return out;
-  }
-
- private:
-  const GridStack& grids_;
-  std::vector<std::vector<std::int64_t>> first_;
-  std::vector<std::unordered_map<std::size_t, std::vector<std::int64_t>>> alias_;
-};
 
 // Where a fault ends inside the model its walls may stop at different places on different
 // horizons, but an edge is on one fault or none on every horizon.
@@ -116,14 +40,107 @@ void check_walls_agree(const GridStack& grids) {
           std::snprintf(buffer, sizeof buffer, "(%zu,%zu)", n % grids.ni, n / grids.ni);
           throw std::invalid_argument("faults " + model.faults[static_cast<std::size_t>(seen)].name + " and " +
                                       model.faults[static_cast<std::size_t>(f)].name + " use the same grid edge at " +
-                                      buffer +
-                                      " on different horizons: assemblers.columns needs one chain per "
-                                      "fault (matchers.nearest placement: shared); cut cells across columns are not "
-                                      "supported yet");
+                                      buffer + " on different horizons (faults that meet?); not supported yet");
         }
         seen = f;
       }
     }
+}
+
+// The bands' tetrahedra, each region labelled (layer, block) by the horizon face above it, and
+// the tagged faces the bands own. Returns how many tetrahedra; orphans: how many had no region.
+std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings, VolumeMesh& mesh,
+                       std::size_t& orphans) {
+  const FillResult fill = fill_with_tetgen(mesh, surface.facets, settings);
+  mesh.points.insert(mesh.points.end(), fill.new_points.begin(), fill.new_points.end());
+  auto point = [&](std::int64_t id) {
+    const auto o = static_cast<std::size_t>(id) * 3;
+    return Vec3{mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
+  };
+  using Key = std::array<std::int64_t, 3>;
+  auto key = [](Key k) {
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::map<Key, std::size_t> labelling;  // horizon triangles with a band below
+  for (std::size_t f = 0; f < surface.facets.size(); ++f) {
+    const auto& p = surface.facets[f].polygon;
+    if (surface.facets[f].horizon >= 0 && p.size() == 3) labelling.emplace(key({p[0], p[1], p[2]}), f);
+  }
+  const std::size_t tets = fill.tetra.size() / 4;
+  std::map<std::int32_t, std::pair<std::int32_t, std::int32_t>> label;  // region -> (layer, block)
+  constexpr std::array<std::array<int, 4>, 4> kFaces{{{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}}};
+  for (std::size_t t = 0; t < tets; ++t)
+    for (const auto& [a, b, c, opposite] : kFaces) {
+      const auto* v = &fill.tetra[4 * t];
+      const auto it = labelling.find(key({v[a], v[b], v[c]}));
+      if (it == labelling.end()) continue;
+      const BandFacet& facet = surface.facets[it->second];
+      // Below the facet (its triangle counter-clockwise seen from above)?
+      const Vec3 p0 = point(facet.polygon[0]), p1 = point(facet.polygon[1]), p2 = point(facet.polygon[2]);
+      const Vec3 x = point(v[opposite]);
+      const Vec3 e1{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, e2{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+      const Vec3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+      if ((x[0] - p0[0]) * n[0] + (x[1] - p0[1]) * n[1] + (x[2] - p0[2]) * n[2] >= 0) continue;
+      const std::pair here{facet.horizon, facet.block};
+      const auto [at, fresh] = label.emplace(fill.region[t], here);
+      if (!fresh && at->second.first != here.first)
+        throw std::invalid_argument("the fault bands' fill joins layers " + std::to_string(at->second.first + 1) +
+                                    " and " + std::to_string(here.first + 1) +
+                                    " in one region: a fault or horizon facet leaks; nothing was written");
+    }
+  // Slivers TetGen leaves in no region of their own (region 0, or a pocket under no horizon)
+  // take the label of a neighbour across a face that is on no facet.
+  std::vector<std::pair<std::int32_t, std::int32_t>> of(tets, {-1, -1});
+  for (std::size_t t = 0; t < tets; ++t)
+    if (const auto it = label.find(fill.region[t]); it != label.end() && fill.region[t] != 0) of[t] = it->second;
+  std::set<Key> on_facet;
+  for (std::size_t f = 0; f < fill.facet.size(); ++f)
+    on_facet.insert(key({fill.faces[3 * f], fill.faces[3 * f + 1], fill.faces[3 * f + 2]}));
+  std::map<Key, std::vector<std::size_t>> by_face;
+  for (std::size_t t = 0; t < tets; ++t)
+    for (const auto& [a, b, c, opposite] : kFaces) {
+      const auto* v = &fill.tetra[4 * t];
+      by_face[key({v[a], v[b], v[c]})].push_back(t);
+    }
+  orphans = 0;
+  for (std::size_t t = 0; t < tets; ++t) orphans += of[t].first < 0 ? 1 : 0;
+  for (bool changed = orphans > 0; changed;) {
+    changed = false;
+    for (std::size_t t = 0; t < tets; ++t) {
+      const auto* v = &fill.tetra[4 * t];
+      for (const auto& [a, b, c, opposite] : kFaces) {
+        if (of[t].first >= 0) break;
+        const Key k = key({v[a], v[b], v[c]});
+        if (on_facet.count(k) != 0) continue;
+        for (const std::size_t u : by_face[k])
+          if (u != t && of[u].first >= 0) {
+            of[t] = of[u];
+            changed = true;
+            break;
+          }
+      }
+    }
+  }
+  auto& layer = mesh.cell_data[0].values;
+  auto& block = mesh.cell_data[1].values;
+  for (std::size_t t = 0; t < tets; ++t) {
+    if (of[t].first < 0)
+      throw std::invalid_argument("a region of the fault bands' fill lies under no horizon; nothing was written");
+    const auto* v = &fill.tetra[4 * t];
+    mesh.add_cell(CellType::tetra, {v[0], v[1], v[2], v[3]});
+    layer.push_back(of[t].first);
+    block.push_back(of[t].second);
+  }
+  for (std::size_t f = 0; f < fill.facet.size(); ++f) {
+    const BandFacet& facet = surface.facets[static_cast<std::size_t>(fill.facet[f])];
+    if (!facet.emit || facet.tag < 0) continue;
+    mesh.face_connectivity.insert(mesh.face_connectivity.end(), fill.faces.begin() + static_cast<std::ptrdiff_t>(3 * f),
+                                  fill.faces.begin() + static_cast<std::ptrdiff_t>(3 * f + 3));
+    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+    mesh.face_tag.push_back(facet.tag);
+  }
+  return tets;
 }
 
 // Welding leaves points no cell uses: renumber the rest, keeping their order.
@@ -152,7 +169,9 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   for (const auto& g : grids.horizons)
     if (g.xyz.size() != grids.nodes_per_horizon())
       throw std::invalid_argument("assemblers.columns needs grids mapped to 3D (a mappers.* stage before it)");
-  check_walls_agree(grids);
+  // Walls that move between horizons (placement per_horizon) are meshed in fault bands.
+  const bool banded = fault_walls_move(grids);
+  if (!banded) check_walls_agree(grids);
   const auto& model = *grids.model;
   VolumeMesh mesh;
   mesh.crs = model.crs;
@@ -169,11 +188,13 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   for (const auto& g : grids.horizons)
     for (std::size_t q = 0; q < grids.nodes_per_horizon(); ++q) {
       const std::uint8_t cut = g.edge_fault[q][kDiagonal] >= 0 ? 1 : g.edge_fault[q][kAntiDiagonal] >= 0 ? 2 : 0;
+      if (cut && halved[q] && cut != halved[q] && banded) continue;  // only the bands meet it
       if (cut && halved[q] && cut != halved[q])
         throw std::invalid_argument("two faults cross quad (" + std::to_string(q % grids.ni) + "," +
                                     std::to_string(q / grids.ni) + "): crossing faults are not supported yet");
       if (cut) halved[q] = cut;
     }
+  const FaultBands bands = banded ? find_fault_bands(grids) : FaultBands{};
   std::vector<ColumnCell> cells;
   for (std::size_t k = 0; k + 1 < nh; ++k) {
     const HorizonGrid& top = grids.horizons[k];
@@ -185,6 +206,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
     for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
       for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
         const std::size_t q = grids.node(i, j);
+        if (banded && bands.contains(k, q)) continue;
         const bool diagonal = halved[q] == 1;
         const bool anti = halved[q] == 2;
         std::vector<Part> parts;
@@ -247,7 +269,8 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   for (const auto& f : model.faults) mesh.face_tag_names.push_back(f.name);
   for (const char* side : {"south", "east", "north", "west"}) mesh.face_tag_names.push_back(side);
   std::unordered_map<std::size_t, std::vector<std::int64_t>> pillars;
-  for (const std::size_t n : index.split_nodes()) pillars[n] = index.pillar(n);
+  if (!banded)
+    for (const std::size_t n : index.split_nodes()) pillars[n] = index.pillar(n);
   // Crossing lips are welded within a fraction of the mean layer thickness.
   double z_top = 0, z_bottom = 0;
   for (const auto& p : grids.horizons.front().xyz) z_top += p[2] / static_cast<double>(grids.nodes_per_horizon());
@@ -256,14 +279,16 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   const WeldReport weld = weld_crossing_lips(cells, pillars, settings.weld_tolerance * layer, mesh);
   report.welded = weld.pairs;
   report.largest_weld = weld.largest_move;
-  const ConformityReport conformity = emit_cells(cells, pillars, mesh);
+  const BandSurface surface = banded ? band_surface(grids, index, bands, halved, mesh) : BandSurface{};
+  const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
+  if (banded) report.band_tetrahedra = fill_bands(surface, settings.fill, mesh, report.band_orphans);
   remove_unused_points(mesh);
   report.hexahedra = conformity.hexahedra;
   report.wedges = conformity.wedges;
   report.pyramids = conformity.pyramids;
-  report.tetrahedra = conformity.tetrahedra;
+  report.tetrahedra = conformity.tetrahedra + report.band_tetrahedra;
   report.split_cells = conformity.split_cells;
-  report.fault_faces = conformity.fault_faces;
+  report.fault_faces = conformity.fault_faces + surface.fault_triangles;
 
   // Every cell checked, and its volume summed.
   std::vector<Vec3> corners(8);

@@ -4,20 +4,26 @@
 // takes, at every corner, the node copy of its own side of the faults. Where
 // the other side's lips meet a cell's fault pillar between its own horizons,
 // the cell is cut into pyramids and tetrahedra (fault_conformity.hpp), so the
-// mesh is conforming across faults.
+// mesh is conforming across faults. Where the walls move between horizons the
+// columns a fault crosses are filled by TetGen instead (fault_bands.hpp).
 #include <basinmesh/data/grid_stack.hpp>
 #include <basinmesh/data/volume_mesh.hpp>
+
+#include "tetgen_fill.hpp"
 
 namespace basinmesh::assembly {
 
 struct AssemblySettings {
   double weld_tolerance = 0.05;  // crossing lips welded within this fraction of the mean layer thickness
+  FillSettings fill;             // TetGen, for the fault bands
 };
 
 struct AssemblyReport {
   std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
   std::size_t split_cells = 0;
-  std::size_t welded = 0;   // lip copies welded where a fault's throw changes sign (near its tip)
+  std::size_t band_tetrahedra = 0;  // filled in by TetGen where fault walls move between horizons
+  std::size_t band_orphans = 0;     // of which slivers in no region, labelled by a neighbour
+  std::size_t welded = 0;           // lip copies welded where a fault's throw changes sign (near its tip)
   double largest_weld = 0;  // the largest move that welding made  // column cells cut into pyramids and tets to meet
                             // the other side of a fault
   double min_scaled_jacobian = 1;
@@ -25,9 +31,10 @@ struct AssemblyReport {
   std::size_t fault_faces = 0;  // cell faces on fault walls
 };
 
-// Throws std::invalid_argument, writing nothing, when the stack is not
-// column-conforming (fault walls differ between horizons), when a layer
-// pinches out, or when a cell would be inverted.
+// Walls that differ between horizons are meshed in fault bands (fault_bands.hpp).
+// Throws std::invalid_argument, writing nothing, when two faults share a grid
+// edge, when a layer pinches out, when a cell would be inverted, or when the
+// bands cannot be built (std::runtime_error when TetGen fails).
 VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report);
 
 }  // namespace basinmesh::assembly

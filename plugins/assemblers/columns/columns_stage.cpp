@@ -21,29 +21,52 @@ class ColumnAssembler final : public Stage {
             "(VTK) is added by the VTU writer. Tagged faces: every horizon, every fault (both sides), the box "
             "sides south, east, north, "
             "west. Every cell is checked (positive scaled Jacobian at every corner) and the stage refuses, "
-            "writing nothing, a stack whose fault walls differ between horizons, a layer without thickness, or "
-            "an inverted cell.")
-        .input<GridStack>("grids", "grids mapped to 3D, the same fault walls on every horizon")
+            "writing nothing, two faults on one grid edge, a layer without thickness, or "
+            "an inverted cell. Where the fault walls move between horizons (matchers.nearest placement: "
+            "per_horizon) the columns stay vertical and a fault crosses columns inside a layer: those columns, "
+            "and the ones touching a lip, form the layer's fault band, filled with tetrahedra by TetGen (run as "
+            "a separate process, -pYA) inside the horizon faces, the neighbouring cells' faces (those cells cut "
+            "from their centre to meet two triangles), the box sides and the fault rebuilt from every lip of "
+            "every horizon, so both sides meet the same fault triangles. Faults there must cross every horizon "
+            "from border to border.")
+        .input<GridStack>("grids", "grids mapped to 3D")
         .output<VolumeMesh>("mesh", "the hex-dominant volume mesh")
         .param<double>("weld_tolerance", 0.05,
                        "lips that cross on a fault between two grid nodes (a throw changing sign near a tip, or "
                        "equal to a layer's thickness) are welded at their midpoint when this close, as a fraction "
                        "of the mean layer thickness; farther apart the stage refuses")
-        .range(0, 0.5);
+        .range(0, 0.5)
+        .param<double>("fill_quality", 0,
+                       "where fault walls move between horizons (matchers.nearest placement: per_horizon) the "
+                       "fault bands are filled by TetGen: its -q bound on the tetrahedra's radius-edge ratio "
+                       "(0: none; the worst tetrahedra sit on the given surface, which -q cannot change, so 2 costs "
+                       "6x the time on modelA2 for little gain)")
+        .range(0, 10)
+        .param<double>("fill_time_limit", 600, "seconds TetGen may take before the stage gives up")
+        .range(1, 86400)
+        .unit("s")
+        .param<std::string>("tetgen", "tetgen", "the TetGen executable (searched on PATH)");
   }
 
   void run(RunContext& ctx) override {
     AssemblySettings settings;
     settings.weld_tolerance = ctx.params().real("weld_tolerance");
+    settings.fill.radius_edge = ctx.params().real("fill_quality");
+    settings.fill.time_limit = ctx.params().real("fill_time_limit");
+    settings.fill.tetgen = ctx.params().string("tetgen");
     AssemblyReport report;
     auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), settings, report);
     const double cells = static_cast<double>(mesh.cell_count());
     ctx.info(std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
              std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +
              std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) + " % hexahedra; " +
-             std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault), volume " +
-             std::to_string(report.volume) + ", min scaled Jacobian " + std::to_string(report.min_scaled_jacobian) +
-             ", " + std::to_string(report.fault_faces) + " fault faces");
+             std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault" +
+             (report.band_tetrahedra > 0
+                  ? "; " + std::to_string(report.band_tetrahedra) + " tetrahedra in fault bands, " +
+                        std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour"
+                  : std::string()) +
+             "), volume " + std::to_string(report.volume) + ", min scaled Jacobian " +
+             std::to_string(report.min_scaled_jacobian) + ", " + std::to_string(report.fault_faces) + " fault faces");
     ctx.out("mesh", std::move(mesh));
   }
 };

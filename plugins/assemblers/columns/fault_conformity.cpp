@@ -93,6 +93,17 @@ class Emitter {
 
 }  // namespace
 
+FaceKey face_key(std::array<std::int64_t, 4> q) {
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+std::array<std::array<std::int64_t, 3>, 2> split_quad(const std::array<std::int64_t, 4>& q) {
+  const auto smallest = std::min_element(q.begin(), q.end()) - q.begin();
+  if (smallest % 2 == 0) return {{{q[0], q[1], q[2]}, {q[0], q[2], q[3]}}};
+  return {{{q[1], q[2], q[3]}, {q[1], q[3], q[0]}}};
+}
+
 std::map<WallKey, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& cells) {
   std::map<WallKey, std::vector<Rung>> out;
   for (const ColumnCell& c : cells)
@@ -113,7 +124,7 @@ std::map<WallKey, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& c
 
 ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
                             const std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars,
-                            VolumeMesh& mesh) {
+                            const std::set<FaceKey>& split_faces, VolumeMesh& mesh) {
   Emitter out(mesh);
   // Every pillar's points from the top down.
   std::unordered_map<std::size_t, std::vector<std::int64_t>> sorted;
@@ -192,6 +203,35 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     const std::int32_t above = c.layer == 0 ? 0 : -1;
     const auto& u = c.up;
     const auto& d = c.down;
+    if (!split_faces.empty() && !split) {
+      // The cell's faces, each with its tag; a quad face in split_faces meets two triangles.
+      std::vector<std::pair<std::vector<std::int64_t>, std::int32_t>> faces;
+      faces.push_back({std::vector<std::int64_t>(d.begin(), d.begin() + m), below});
+      faces.push_back({std::vector<std::int64_t>(u.begin(), u.begin() + m), above});
+      for (int e = 0; e < m; ++e) faces.push_back({{d[e], d[(e + 1) % m], u[(e + 1) % m], u[e]}, c.side_tag[e]});
+      auto cut = [&](const std::vector<std::int64_t>& f) {
+        return f.size() == 4 && split_faces.count(face_key({f[0], f[1], f[2], f[3]})) != 0;
+      };
+      if (std::any_of(faces.begin(), faces.end(), [&](const auto& f) { return cut(f.first); })) {
+        ++out.report.split_cells;
+        const std::int64_t o = out.centre(c);
+        for (const auto& [f, tag] : faces) {
+          if (cut(f)) {
+            for (const auto& t : split_quad({f[0], f[1], f[2], f[3]})) {
+              out.tetra({t[0], t[1], t[2], o}, c);
+              out.face({t[0], t[1], t[2]}, tag);
+            }
+          } else if (f.size() == 4) {
+            out.pyramid({f[0], f[1], f[2], f[3]}, o, c);
+            out.face({f[0], f[1], f[2], f[3]}, tag);
+          } else {
+            out.tetra({f[0], f[1], f[2], o}, c);
+            out.face({f[0], f[1], f[2]}, tag);
+          }
+        }
+        continue;
+      }
+    }
     if (!split) {
       if (m == 4) {
         out.cell(CellType::hexahedron, {d[0], d[1], d[2], d[3], u[0], u[1], u[2], u[3]}, c);

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 namespace basinmesh::assembly {
@@ -40,12 +41,20 @@ using WallKey = std::pair<std::size_t, std::size_t>;  // the wall's two grid nod
 // Every fault wall's rungs: the top and bottom edges of the cells beside it, each once.
 std::map<WallKey, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& cells);
 
+using FaceKey = std::array<std::int64_t, 4>;  // a quad's point ids, sorted
+[[nodiscard]] FaceKey face_key(std::array<std::int64_t, 4> q);
+// The two triangles of quad (a,b,c,d) that both cells sharing it use: the diagonal through its
+// smallest point id, orientation kept.
+[[nodiscard]] std::array<std::array<std::int64_t, 3>, 2> split_quad(const std::array<std::int64_t, 4>& q);
+
 // Appends every cell to the mesh (with cell arrays layer and block) and the
 // tagged faces (horizon k+1 below each cell, horizon 0 above layer 0, sides).
 // pillars: for each split grid node, every point id of its copies.
+// split_faces: quad faces that meet two triangles (fault bands); a cell with one is cut from its
+// centre, into two tetrahedra on each such face and a pyramid on every other quad face.
 // Throws std::invalid_argument where the lips of the two sides cross between pillars.
 ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
                             const std::unordered_map<std::size_t, std::vector<std::int64_t>>& pillars,
-                            VolumeMesh& mesh);
+                            const std::set<FaceKey>& split_faces, VolumeMesh& mesh);
 
 }  // namespace basinmesh::assembly

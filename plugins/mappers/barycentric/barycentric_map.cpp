@@ -231,7 +231,9 @@ GridStack map_to_3d(const GridStack& grids, const MapSettings& settings, MapRepo
         ++report.nodes;
       }
   }
-  if (settings.align_pillars) align_pillars(out, locators, steps, report);
+  // Walls that move between horizons (placement per_horizon) are meshed in fault bands, which
+  // keep every copy on its own lip: no pillars to slide onto.
+  if (settings.align_pillars && !fault_walls_move(out)) align_pillars(out, locators, steps, report);
   return out;
 }
 

@@ -18,7 +18,9 @@ class BarycentricMapper final : public Stage {
         .output<GridStack>("grids", "the same grids with 3D positions and split copies")
         .param<bool>("align_pillars", true,
                      "slide every split copy along its own lip onto one line per node (its pillar, fitted through "
-                     "all its copies), so the two sides of a fault meet on common pillars; border copies stay");
+                     "all its copies), so the two sides of a fault meet on common pillars; border copies stay. Skipped "
+                     "where the fault walls move between horizons (matchers.nearest placement: per_horizon): the "
+                     "assembler's fault bands keep every copy where its own lip puts it");
   }
 
   void run(RunContext& ctx) override {

@@ -431,9 +431,8 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
           char buffer[400];
           std::snprintf(buffer, sizeof buffer,
                         ": following the shared fault chains folds quad (%u,%u) near uv (%.6g, %.6g): a fault's trace "
-                        "moves too far between horizons for one grid line to follow it; try other cells (the "
-                        "alternative, placement: per_horizon, needs cut cells that assemblers.columns does not make "
-                        "yet)",
+                        "moves too far between horizons for one grid line to follow it; try other cells, or "
+                        "placement: per_horizon (assemblers.columns then fills fault bands)",
                         i, j, (*c[0])[0], (*c[0])[1]);
           throw std::invalid_argument(where + buffer);
         }

@@ -71,6 +71,10 @@ BASINMESH_API std::uint8_t node_copy_count(const GridStack& grids, const Horizon
                                            std::uint32_t j);
 // The position of a copy.
 BASINMESH_API const Vec3& copy_xyz(const HorizonGrid& grid, std::size_t node, std::uint8_t copy);
+// Whether some fault's walls, over all horizons, are not one chain: each horizon's fault path on
+// its own grid line (matchers.nearest placement: per_horizon). Walls that only grow or shrink
+// along one chain, as a fault tip moving between horizons makes them, do not count.
+BASINMESH_API bool fault_walls_move(const GridStack& grids);
 // The fault block of a copy.
 BASINMESH_API std::int32_t copy_block(const HorizonGrid& grid, std::size_t node, std::uint8_t copy);
 

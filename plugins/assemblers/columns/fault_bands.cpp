@@ -1,0 +1,508 @@
+#include "fault_bands.hpp"
+
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace basinmesh::assembly {
+namespace {
+
+constexpr std::array<std::array<int, 2>, 8> kDirection{
+    {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};  // E NE N NW W SW S SE
+
+int direction(const GridStack& grids, std::size_t from, std::size_t to) {
+  const auto di = static_cast<int>(to % grids.ni) - static_cast<int>(from % grids.ni);
+  const auto dj = static_cast<int>(to / grids.ni) - static_cast<int>(from / grids.ni);
+  for (int d = 0; d < 8; ++d)
+    if (kDirection[d][0] == di && kDirection[d][1] == dj) return d;
+  throw std::logic_error("grid nodes that are not neighbours");
+}
+
+std::string where(const GridStack& grids, std::size_t h, std::int16_t f) {
+  return "fault " + grids.model->faults[static_cast<std::size_t>(f)].name + " on horizon " +
+         grids.model->horizons[h].name;
+}
+
+// One horizon's lip of one fault: its chain of grid nodes, ordered along the strike, and per
+// node the copy (and point) on its left (0) and its right (1) side.
+struct Lip {
+  std::vector<std::size_t> nodes;
+  std::array<std::vector<std::uint8_t>, 2> copy;
+  std::array<std::vector<std::int64_t>, 2> point;
+};
+
+// The fault's walls on a horizon as one chain of nodes from border to border.
+std::vector<std::size_t> chain(const GridStack& grids, std::size_t h, std::int16_t f) {
+  const HorizonGrid& g = grids.horizons[h];
+  std::map<std::size_t, std::vector<std::size_t>> next;
+  for (std::uint32_t j = 0; j < grids.nj; ++j)
+    for (std::uint32_t i = 0; i < grids.ni; ++i) {
+      const std::size_t n = grids.node(i, j);
+      const std::array<std::size_t, 4> to{grids.node(std::min(i + 1, grids.ni - 1), j),
+                                          grids.node(i, std::min(j + 1, grids.nj - 1)),
+                                          grids.node(std::min(i + 1, grids.ni - 1), std::min(j + 1, grids.nj - 1)), 0};
+      for (int e = 0; e < 4; ++e) {
+        if (g.edge_fault[n][e] != f) continue;
+        std::size_t a = n, b = to[e];
+        if (e == kAntiDiagonal) {
+          a = grids.node(i + 1, j);
+          b = grids.node(i, j + 1);
+        }
+        next[a].push_back(b);
+        next[b].push_back(a);
+      }
+    }
+  if (next.empty()) throw std::invalid_argument(where(grids, h, f) + ": the fault does not cut the horizon");
+  std::vector<std::size_t> ends;
+  for (const auto& [n, to] : next) {
+    if (to.size() > 2)
+      throw std::invalid_argument(where(grids, h, f) +
+                                  ": its walls branch (faults that meet?), not supported in fault bands yet");
+    if (to.size() == 1) ends.push_back(n);
+  }
+  auto on_border = [&](std::size_t n) {
+    const auto i = n % grids.ni, j = n / grids.ni;
+    return i == 0 || j == 0 || i + 1 == grids.ni || j + 1 == grids.nj;
+  };
+  if (ends.size() != 2 || !on_border(ends[0]) || !on_border(ends[1]))
+    throw std::invalid_argument(where(grids, h, f) +
+                                ": the fault ends inside the horizon; fault bands (the walls moving between "
+                                "horizons) need faults that cross every horizon, not supported yet");
+  std::vector<std::size_t> out{ends[0]};
+  std::size_t previous = ends[0];
+  while (out.size() < next.size()) {
+    const auto& to = next[out.back()];
+    const std::size_t n = to[0] != previous || to.size() == 1 ? to[0] : to[1];
+    previous = out.back();
+    out.push_back(n);
+  }
+  if (out.back() != ends[1])
+    throw std::invalid_argument(where(grids, h, f) + ": its walls are not one chain, not supported yet");
+  return out;
+}
+
+Lip lip_of(const GridStack& grids, const PointIndex& index, std::size_t h, std::int16_t f,
+           const std::vector<std::size_t>& nodes) {
+  Lip lip;
+  lip.nodes = nodes;
+  const HorizonGrid& g = grids.horizons[h];
+  for (std::size_t t = 0; t < nodes.size(); ++t) {
+    const std::size_t u = nodes[t];
+    int left = 0, right = 0;
+    if (t + 1 < nodes.size()) {
+      const int d = direction(grids, u, nodes[t + 1]);
+      left = d;
+      right = (d + 7) % 8;
+    } else {
+      const int d = direction(grids, u, nodes[t - 1]);
+      left = (d + 7) % 8;
+      right = d;
+    }
+    const auto i = static_cast<std::uint32_t>(u % grids.ni), j = static_cast<std::uint32_t>(u / grids.ni);
+    try {
+      for (const auto& [side, sector] : {std::pair{0, left}, std::pair{1, right}}) {
+        lip.copy[side].push_back(node_copy(grids, g, i, j, sector));
+        lip.point[side].push_back(index.id(h, i, j, sector));
+      }
+    } catch (const std::out_of_range&) {
+      throw std::invalid_argument(where(grids, h, f) + ": the fault runs along the box side, not supported yet");
+    }
+  }
+  return lip;
+}
+
+// Per quad: 0 left of the fault's chain on this horizon, 1 right, -1 unknown (cut by it).
+std::vector<std::int8_t> sides(const GridStack& grids, std::size_t h, std::int16_t f, const Lip& lip) {
+  const HorizonGrid& g = grids.horizons[h];
+  const std::size_t n = grids.nodes_per_horizon();
+  std::vector<std::int32_t> component(n, -1);
+  auto quad = [&](std::uint32_t i, std::uint32_t j) { return i + 1 < grids.ni && j + 1 < grids.nj; };
+  auto cut = [&](std::size_t q) { return g.edge_fault[q][kDiagonal] == f || g.edge_fault[q][kAntiDiagonal] == f; };
+  std::int32_t components = 0;
+  std::vector<std::size_t> stack;
+  for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+    for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+      const std::size_t q0 = grids.node(i, j);
+      if (component[q0] >= 0 || cut(q0)) continue;
+      component[q0] = components;
+      stack.push_back(q0);
+      while (!stack.empty()) {
+        const std::size_t q = stack.back();
+        stack.pop_back();
+        const auto qi = static_cast<std::uint32_t>(q % grids.ni), qj = static_cast<std::uint32_t>(q / grids.ni);
+        // Neighbours across the quad's four edges, unless the edge is one of the fault's walls.
+        const std::array<std::array<std::int64_t, 3>, 4> across{{
+            {qi + 1, qj, static_cast<std::int64_t>(g.edge_fault[grids.node(qi + 1, qj)][kNorth])},
+            {qi, qj + 1, static_cast<std::int64_t>(g.edge_fault[grids.node(qi, qj + 1)][kEast])},
+            {static_cast<std::int64_t>(qi) - 1, qj, static_cast<std::int64_t>(g.edge_fault[q][kNorth])},
+            {qi, static_cast<std::int64_t>(qj) - 1, static_cast<std::int64_t>(g.edge_fault[q][kEast])},
+        }};
+        for (const auto& [ni, nj, wall] : across) {
+          if (ni < 0 || nj < 0 || wall == f) continue;
+          const auto ii = static_cast<std::uint32_t>(ni), jj = static_cast<std::uint32_t>(nj);
+          if (!quad(ii, jj)) continue;
+          const std::size_t m = grids.node(ii, jj);
+          if (component[m] >= 0 || cut(m)) continue;
+          component[m] = components;
+          stack.push_back(m);
+        }
+      }
+      ++components;
+    }
+  // A component's side: the lip copy its quads use at the chain's nodes.
+  std::vector<std::int8_t> side_of(static_cast<std::size_t>(components), -1);
+  constexpr std::array<std::array<int, 3>, 4> kCorner{{{0, 0, 0}, {-1, 0, 2}, {-1, -1, 4}, {0, -1, 6}}};
+  for (std::size_t t = 0; t < lip.nodes.size(); ++t) {
+    const auto i = static_cast<std::int64_t>(lip.nodes[t] % grids.ni);
+    const auto j = static_cast<std::int64_t>(lip.nodes[t] / grids.ni);
+    for (const auto& [di, dj, sector] : kCorner) {  // the quads around the node and the sector each holds
+      if (i + di < 0 || j + dj < 0 || !quad(static_cast<std::uint32_t>(i + di), static_cast<std::uint32_t>(j + dj)))
+        continue;
+      const std::size_t q = grids.node(static_cast<std::uint32_t>(i + di), static_cast<std::uint32_t>(j + dj));
+      if (component[q] < 0) continue;
+      const std::uint8_t c = node_copy(grids, g, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), sector);
+      auto& s = side_of[static_cast<std::size_t>(component[q])];
+      const std::int8_t here = c == lip.copy[0][t] ? 0 : c == lip.copy[1][t] ? 1 : -1;
+      s = s == -1 ? here : s == here ? s : std::int8_t{-2};
+    }
+  }
+  std::vector<std::int8_t> out(n, -1);
+  for (std::size_t q = 0; q < n; ++q)
+    if (component[q] >= 0) out[q] = std::max<std::int8_t>(-1, side_of[static_cast<std::size_t>(component[q])]);
+  return out;
+}
+
+std::vector<std::vector<Lip>> all_lips(const GridStack& grids, const PointIndex& index) {
+  const std::size_t nf = grids.model->faults.size();
+  std::vector<std::vector<Lip>> lips(nf);  // [fault][horizon]
+  for (std::size_t f = 0; f < nf; ++f) {
+    Vec3 strike{0, 0, 0};
+    for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
+      auto nodes = chain(grids, h, static_cast<std::int16_t>(f));
+      const auto& xyz = grids.horizons[h].xyz;
+      const Vec3 along{xyz[nodes.back()][0] - xyz[nodes.front()][0], xyz[nodes.back()][1] - xyz[nodes.front()][1], 0};
+      if (h == 0) strike = along;
+      if (along[0] * strike[0] + along[1] * strike[1] < 0) std::reverse(nodes.begin(), nodes.end());
+      lips[f].push_back(lip_of(grids, index, h, static_cast<std::int16_t>(f), nodes));
+    }
+  }
+  return lips;
+}
+
+class Surface {
+ public:
+  Surface(const VolumeMesh& mesh, BandSurface& out) : mesh_(mesh), out_(out) {}
+
+  [[nodiscard]] Vec3 point(std::int64_t id) const {
+    const auto o = static_cast<std::size_t>(id) * 3;
+    return {mesh_.points[o], mesh_.points[o + 1], mesh_.points[o + 2]};
+  }
+  void add(std::vector<std::int64_t> polygon, std::int32_t tag, bool emit, std::int32_t horizon = -1,
+           std::int32_t block = -1) {
+    std::vector<std::int64_t> clean;  // consecutive repeats dropped (copies that coincide)
+    for (const auto v : polygon)
+      if (clean.empty() || clean.back() != v) clean.push_back(v);
+    while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
+    if (clean.size() < 3) return;
+    out_.facets.push_back({std::move(clean), tag, emit, horizon, block});
+  }
+  // A quad as two triangles; `shared`: a column cell has it as a face, and cuts it the same way.
+  void add_quad(const std::array<std::int64_t, 4>& q, std::int32_t tag, bool emit, bool shared,
+                std::int32_t horizon = -1, std::int32_t block = -1) {
+    for (const auto& t : split_quad(q)) add({t[0], t[1], t[2]}, tag, emit, horizon, block);
+    if (shared) out_.split_faces.insert(face_key(q));
+  }
+
+ private:
+  const VolumeMesh& mesh_;
+  BandSurface& out_;
+};
+
+}  // namespace
+
+FaultBands find_fault_bands(const GridStack& grids) {
+  const std::size_t nh = grids.horizons.size(), nq = grids.nodes_per_horizon();
+  FaultBands bands;
+  bands.quads.assign(nh - 1, std::vector<std::uint8_t>(nq, 0));
+  VolumeMesh scratch;  // point ids are not needed here, only the copies
+  const PointIndex index(grids, scratch, 0);
+  const auto lips = all_lips(grids, index);
+  for (std::size_t f = 0; f < lips.size(); ++f) {
+    std::vector<std::vector<std::int8_t>> side;
+    for (std::size_t h = 0; h < nh; ++h) side.push_back(sides(grids, h, static_cast<std::int16_t>(f), lips[f][h]));
+    for (std::size_t k = 0; k + 1 < nh; ++k) {
+      auto& band = bands.quads[k];
+      for (std::size_t q = 0; q < nq; ++q)
+        if (side[k][q] >= 0 && side[k + 1][q] >= 0 && side[k][q] != side[k + 1][q]) band[q] = 1;
+      for (const std::size_t h : {k, k + 1})
+        for (const std::size_t n : lips[f][h].nodes) {  // the (up to four) quads around every lip node
+          const auto i = n % grids.ni, j = n / grids.ni;
+          for (std::size_t dj = 0; dj < 2; ++dj)
+            for (std::size_t di = 0; di < 2; ++di)
+              if (i >= di && j >= dj && i - di + 1 < grids.ni && j - dj + 1 < grids.nj)
+                band[grids.node(static_cast<std::uint32_t>(i - di), static_cast<std::uint32_t>(j - dj))] = 1;
+        }
+    }
+  }
+  return bands;
+}
+
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultBands& bands,
+                         const std::vector<std::uint8_t>& halved, const VolumeMesh& mesh) {
+  BandSurface out;
+  Surface surface(mesh, out);
+  const std::size_t nh = grids.horizons.size(), nf = grids.model->faults.size();
+  const auto ni = grids.ni, nj = grids.nj;
+  auto in_band = [&](std::size_t layer, std::uint32_t i, std::uint32_t j) {
+    return layer < nh - 1 && i + 1 < ni && j + 1 < nj && bands.contains(layer, grids.node(i, j));
+  };
+  double extent = 0;
+  for (const double v : mesh.points) extent = std::max(extent, std::abs(v));
+  const double tolerance = 1e-7 * extent;
+
+  // Horizon faces over the bands: the horizon's own diagonal wall cuts a quad, else the column
+  // cells' halving; a band below labels the region under the face.
+  for (std::size_t h = 0; h < nh; ++h) {
+    const HorizonGrid& g = grids.horizons[h];
+    for (std::uint32_t j = 0; j + 1 < nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+        const bool above = h > 0 && in_band(h - 1, i, j), below = in_band(h, i, j);
+        if (!above && !below) continue;
+        const std::size_t q = grids.node(i, j);
+        const bool column_neighbour = (h > 0 && !above) || (h + 1 < nh && !below);
+        std::uint8_t cut = g.edge_fault[q][kDiagonal] >= 0       ? 1
+                           : g.edge_fault[q][kAntiDiagonal] >= 0 ? 2
+                           : column_neighbour                    ? halved[q]
+                                                                 : 3;
+        if (cut == 3) {  // only bands meet it: the diagonal whose two triangles are the fuller in plan
+          std::array<Vec3, 4> c{};
+          for (int k = 0; k < 4; ++k)
+            c[k] = surface.point(index.id(h, i + kWhole[k].di, j + kWhole[k].dj, kWhole[k].sector));
+          auto area = [&](int a, int b, int d) {
+            return (c[b][0] - c[a][0]) * (c[d][1] - c[a][1]) - (c[b][1] - c[a][1]) * (c[d][0] - c[a][0]);
+          };
+          cut = std::min(area(0, 1, 2), area(0, 2, 3)) >= std::min(area(0, 1, 3), area(1, 2, 3)) ? 1 : 2;
+        }
+        std::vector<Part> parts{kWhole};
+        if (cut == 1) parts.assign(kDiagonalHalves.begin(), kDiagonalHalves.end());
+        if (cut == 2) parts.assign(kAntiHalves.begin(), kAntiHalves.end());
+        for (const Part& part : parts) {
+          const int m = parts.size() == 1 ? 4 : 3;
+          std::array<std::int64_t, 4> ring{};
+          for (int c = 0; c < m; ++c) ring[c] = index.id(h, i + part[c].di, j + part[c].dj, part[c].sector);
+          const std::size_t n0 = grids.node(i + part[0].di, j + part[0].dj);
+          const std::int32_t block =
+              copy_block(g, n0, node_copy(grids, g, i + part[0].di, j + part[0].dj, part[0].sector));
+          const auto tag = static_cast<std::int32_t>(h);
+          const bool emit = h == 0 || above;
+          const std::int32_t labels = below ? static_cast<std::int32_t>(h) : -1;
+          if (m == 4)
+            surface.add_quad(ring, tag, emit, column_neighbour, labels, block);
+          else
+            surface.add({ring[0], ring[1], ring[2]}, tag, emit, labels, block);
+        }
+      }
+  }
+
+  // Faces shared with the column cells around a band (their nodes are not on any lip).
+  for (std::size_t k = 0; k + 1 < nh; ++k)
+    for (std::uint32_t j = 0; j + 1 < nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+        if (!in_band(k, i, j)) continue;
+        // The quad's sides: (corner a, corner b) of the quad, and the neighbour across.
+        const std::array<std::array<std::int64_t, 6>, 4> sides{{
+            {0, 0, 1, 0, static_cast<std::int64_t>(i), static_cast<std::int64_t>(j) - 1},
+            {1, 0, 1, 1, static_cast<std::int64_t>(i) + 1, static_cast<std::int64_t>(j)},
+            {1, 1, 0, 1, static_cast<std::int64_t>(i), static_cast<std::int64_t>(j) + 1},
+            {0, 1, 0, 0, static_cast<std::int64_t>(i) - 1, static_cast<std::int64_t>(j)},
+        }};
+        for (const auto& [ai, aj, bi, bj, oi, oj] : sides) {
+          if (oi < 0 || oj < 0 || oi + 1 >= ni || oj + 1 >= nj) continue;  // the box: below
+          if (in_band(k, static_cast<std::uint32_t>(oi), static_cast<std::uint32_t>(oj))) continue;
+          const auto ua = static_cast<std::uint32_t>(i + ai), va = static_cast<std::uint32_t>(j + aj);
+          const auto ub = static_cast<std::uint32_t>(i + bi), vb = static_cast<std::uint32_t>(j + bj);
+          auto id = [&](std::size_t h, std::uint32_t x, std::uint32_t y) {
+            if (node_copy_count(grids, grids.horizons[h], x, y) != 1)
+              throw std::invalid_argument(
+                  "a fault band meets a split node at its edge (two faults close together?); "
+                  "not supported yet");
+            return index.id(h, x, y, x + 1 < ni && y + 1 < nj ? 0 : x > 0 && y > 0 ? 4 : x > 0 ? 2 : 6);
+          };
+          surface.add_quad({id(k, ua, va), id(k, ub, vb), id(k + 1, ub, vb), id(k + 1, ua, va)}, -1, false, true);
+        }
+      }
+
+  // The fault: every lip (both sides, every horizon) sorted down the fault, zipped pairwise.
+  const auto lips = all_lips(grids, index);
+  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;  // lip end -> (trace, position)
+  std::vector<std::vector<std::int64_t>> traces;                               // per fault, per end
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto& fault_lips = lips[f];
+    const Vec3 a = surface.point(fault_lips[0].point[0].front()), b = surface.point(fault_lips[0].point[0].back());
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    auto s_of = [&](const Vec3& p) { return ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / length; };
+    // z of a lip at strike position s, interpolated (s increases along every lip: checked).
+    auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
+      inside = false;
+      for (std::size_t t = 0; t + 1 < lip.size(); ++t) {
+        const Vec3 p = surface.point(lip[t]), q = surface.point(lip[t + 1]);
+        const double sp = s_of(p), sq = s_of(q);
+        if (s < sp || s > sq || sq <= sp) continue;
+        inside = true;
+        return p[2] + (q[2] - p[2]) * (s - sp) / (sq - sp);
+      }
+      return 0.0;
+    };
+    // Matched nodes may step back a little along the strike; half a grid step is the limit.
+    for (std::size_t h = 0; h < nh; ++h)
+      for (const auto& lip : fault_lips[h].point) {
+        const double step =
+            (s_of(surface.point(lip.back())) - s_of(surface.point(lip.front()))) / static_cast<double>(lip.size() - 1);
+        for (std::size_t t = 0; t + 1 < lip.size(); ++t)
+          if (s_of(surface.point(lip[t + 1])) < s_of(surface.point(lip[t])) - 0.5 * step)
+            throw std::invalid_argument(where(grids, h, static_cast<std::int16_t>(f)) +
+                                        ": its trace turns back along the strike, not supported in fault bands yet");
+      }
+    // P above Q where they overlap along the strike; lips that cross are refused.
+    auto above = [&](const std::vector<std::int64_t>& p, const std::vector<std::int64_t>& q) {
+      int up = 0, down = 0;
+      for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1}, std::tuple{&q, &p, -1}})
+        for (const auto v : *x) {
+          bool inside = false;
+          const Vec3 pv = surface.point(v);
+          const double z = z_at(*y, s_of(pv), inside);
+          if (!inside) continue;
+          const double d = sign * (pv[2] - z);
+          up += d > tolerance;
+          down += d < -tolerance;
+        }
+      if (up > 0 && down > 0) {
+        char buffer[160];
+        std::snprintf(buffer, sizeof buffer, ": two of its lips cross (%d points above, %d below)", up, down);
+        throw std::invalid_argument("fault " + grids.model->faults[f].name + buffer +
+                                    " (the throw changes by more than a layer along the fault), not supported yet");
+      }
+      return down == 0;
+    };
+    std::vector<std::pair<std::size_t, int>> order;  // (horizon, side) from the top of the fault down
+    std::size_t l = 0, r = 0;
+    while (l < nh || r < nh) {
+      if (r == nh || (l < nh && above(fault_lips[l].point[0], fault_lips[r].point[1])))
+        order.emplace_back(l++, 0);
+      else
+        order.emplace_back(r++, 1);
+    }
+    for (std::size_t m = 0; m + 1 < order.size(); ++m) {
+      const auto& p = fault_lips[order[m].first].point[order[m].second];
+      const auto& q = fault_lips[order[m + 1].first].point[order[m + 1].second];
+      std::size_t x = 0, y = 0;
+      const auto before = out.facets.size();
+      while (x + 1 < p.size() || y + 1 < q.size()) {
+        const bool advance_p =
+            y + 1 == q.size() || (x + 1 < p.size() && s_of(surface.point(p[x + 1])) <= s_of(surface.point(q[y + 1])));
+        if (advance_p) {
+          surface.add({p[x], p[x + 1], q[y]}, static_cast<std::int32_t>(nh + f), true);
+          ++x;
+        } else {
+          surface.add({p[x], q[y + 1], q[y]}, static_cast<std::int32_t>(nh + f), true);
+          ++y;
+        }
+      }
+      out.fault_triangles += out.facets.size() - before;
+    }
+    for (const bool last : {false, true}) {
+      std::vector<std::int64_t> trace;
+      for (const auto& [h, s] : order) {
+        const auto& lip = fault_lips[h].point[s];
+        const std::int64_t v = last ? lip.back() : lip.front();
+        if (trace.empty() || trace.back() != v) trace.push_back(v);
+      }
+      for (std::size_t t = 0; t < trace.size(); ++t) trace_position.emplace(trace[t], std::pair{traces.size(), t});
+      traces.push_back(std::move(trace));
+    }
+  }
+
+  // The box sides around the bands, layer by layer: between the two horizons' traces on the
+  // side, split where a fault crosses into one polygon per fault block, each closed along the
+  // fault's trace by the lip ends between its two horizons.
+  struct BorderEdge {
+    std::uint32_t ui, uj, vi, vj, qi, qj;
+    int d;  // direction from u to v
+  };
+  std::array<std::vector<BorderEdge>, 4> walls;  // south, east, north, west: counter-clockwise around the box
+  for (std::uint32_t i = 0; i + 1 < ni; ++i) walls[0].push_back({i, 0, i + 1, 0, i, 0, 0});
+  for (std::uint32_t j = 0; j + 1 < nj; ++j) walls[1].push_back({ni - 1, j, ni - 1, j + 1, ni - 2, j, 2});
+  for (std::uint32_t i = ni - 1; i > 0; --i) walls[2].push_back({i, nj - 1, i - 1, nj - 1, i - 1, nj - 2, 4});
+  for (std::uint32_t j = nj - 1; j > 0; --j) walls[3].push_back({0, j, 0, j - 1, 0, j - 1, 6});
+  for (std::size_t k = 0; k + 1 < nh; ++k)
+    for (std::size_t w = 0; w < 4; ++w) {
+      const auto tag = static_cast<std::int32_t>(nh + nf + w);
+      const auto& edges = walls[w];
+      for (std::size_t e0 = 0; e0 < edges.size();) {
+        if (!in_band(k, edges[e0].qi, edges[e0].qj)) {
+          ++e0;
+          continue;
+        }
+        std::size_t e1 = e0;
+        while (e1 < edges.size() && in_band(k, edges[e1].qi, edges[e1].qj)) ++e1;
+        // The run's two traces, and where each jumps across a fault (from one copy to the next).
+        std::array<std::vector<std::int64_t>, 2> line;
+        std::array<std::vector<std::size_t>, 2> jumps;
+        for (std::size_t s = 0; s < 2; ++s) {
+          const HorizonGrid& g = grids.horizons[k + s];
+          int last_copy = -1;  // the copy the previous edge ended on
+          for (std::size_t e = e0; e < e1; ++e) {
+            const BorderEdge& b = edges[e];
+            const int cu = node_copy(grids, g, b.ui, b.uj, b.d);
+            // A jump where a fault's lip ends on the side, even where its two copies coincide (no throw).
+            if (last_copy >= 0 && cu != last_copy) jumps[s].push_back(line[s].size() - 1);
+            if (last_copy < 0 || cu != last_copy) line[s].push_back(index.id(k + s, b.ui, b.uj, b.d));
+            line[s].push_back(index.id(k + s, b.vi, b.vj, (b.d + 3) % 8));
+            last_copy = node_copy(grids, g, b.vi, b.vj, (b.d + 3) % 8);
+          }
+        }
+        if (jumps[0].size() != jumps[1].size())
+          throw std::invalid_argument("a fault crosses the box side " + std::string(1, "SENW"[w]) + " in layer " +
+                                      std::to_string(k + 1) + " on one horizon and not on the other; not supported");
+        // trace from point a down (or up) to point b, both excluded.
+        auto between = [&](std::int64_t a, std::int64_t b) {
+          const auto pa = trace_position.find(a), pb = trace_position.find(b);
+          if (pa == trace_position.end() || pb == trace_position.end() || pa->second.first != pb->second.first)
+            throw std::invalid_argument("the traces of two horizons on box side " + std::string(1, "SENW"[w]) +
+                                        " jump at different faults in layer " + std::to_string(k + 1) +
+                                        "; not supported");
+          const auto& trace = traces[pa->second.first];
+          std::vector<std::int64_t> points;
+          const std::size_t x = pa->second.second, y = pb->second.second;
+          if (x < y)
+            for (std::size_t t = x + 1; t < y; ++t) points.push_back(trace[t]);
+          else
+            for (std::size_t t = x; t-- > y + 1;) points.push_back(trace[t]);
+          return points;
+        };
+        const std::size_t pieces = jumps[0].size() + 1;
+        for (std::size_t p = 0; p < pieces; ++p) {
+          const std::size_t t0 = p == 0 ? 0 : jumps[0][p - 1] + 1,
+                            t1 = p + 1 == pieces ? line[0].size() - 1 : jumps[0][p];
+          const std::size_t b0 = p == 0 ? 0 : jumps[1][p - 1] + 1,
+                            b1 = p + 1 == pieces ? line[1].size() - 1 : jumps[1][p];
+          std::vector<std::int64_t> polygon(line[0].begin() + static_cast<std::ptrdiff_t>(t0),
+                                            line[0].begin() + static_cast<std::ptrdiff_t>(t1) + 1);
+          if (p + 1 < pieces) {
+            const auto down = between(line[0][t1], line[1][b1]);
+            polygon.insert(polygon.end(), down.begin(), down.end());
+          }
+          for (std::size_t t = b1 + 1; t-- > b0;) polygon.push_back(line[1][t]);
+          if (p > 0) {
+            const auto up = between(line[1][b0], line[0][t0]);
+            polygon.insert(polygon.end(), up.begin(), up.end());
+          }
+          surface.add(std::move(polygon), tag, true);
+        }
+        e0 = e1;
+      }
+    }
+  return out;
+}
+
+}  // namespace basinmesh::assembly

@@ -1,0 +1,44 @@
+#pragma once
+// Faults whose walls move from horizon to horizon (matchers.nearest placement: per_horizon, the
+// paper's). Between two horizons such a fault crosses columns, which hexahedra cannot follow: the
+// quads it crosses in a layer, and those touching its lips on either horizon, are that layer's
+// fault band. The bands are left out of the column cells and filled with tetrahedra
+// (tetgen_fill.hpp) inside a closed surface made of the horizon faces over the bands, the faces of
+// the column cells around them, the box sides, and the fault itself, rebuilt from its lips: every
+// lip of every horizon, both sides, sorted down the fault and zipped pairwise into triangles, so
+// that both sides and every layer meet the same fault triangles.
+#include "column_points.hpp"
+#include "fault_conformity.hpp"
+
+#include <set>
+
+namespace basinmesh::assembly {
+
+struct FaultBands {
+  std::vector<std::vector<std::uint8_t>> quads;  // per layer, per quad (indexed like its node (i,j)): 1 in a band
+  [[nodiscard]] bool contains(std::size_t layer, std::size_t quad) const { return quads[layer][quad] != 0; }
+};
+// Throws std::invalid_argument for a fault that does not cross a horizon from border to border
+// (ending inside, missing, or meeting another fault): not supported in bands yet.
+FaultBands find_fault_bands(const GridStack& grids);
+
+// A facet of the surface around the bands: a polygon of point ids.
+struct BandFacet {
+  std::vector<std::int64_t> polygon;
+  std::int32_t tag = -1;      // its face tag (horizon, fault, box side); -1 on a face shared with a column cell
+  bool emit = false;          // whether the bands write its tagged face (else the column cell above does)
+  std::int32_t horizon = -1;  // a horizon facet with a band below it: that layer (= horizon index), and
+  std::int32_t block = -1;    // the fault block of the horizon patch there
+};
+
+struct BandSurface {
+  std::vector<BandFacet> facets;
+  std::set<FaceKey> split_faces;  // quad faces of column cells that meet the bands as two triangles
+  std::size_t fault_triangles = 0;
+};
+
+// halved: per quad, 1 where the column cells are cut along the diagonal, 2 the anti-diagonal.
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultBands& bands,
+                         const std::vector<std::uint8_t>& halved, const VolumeMesh& mesh);
+
+}  // namespace basinmesh::assembly

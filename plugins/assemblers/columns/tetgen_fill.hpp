@@ -1,0 +1,30 @@
+#pragma once
+// Tetrahedra inside a closed surface of facets, by TetGen: the facets go to a .poly in a private
+// temporary folder, `tetgen -pYA` runs as a separate process (TetGen is AGPL and never linked)
+// with a time limit, and its .node/.ele/.face come back. -Y keeps every facet as given (the
+// neighbours' faces stay conforming), -A numbers the regions the facets enclose.
+#include "fault_bands.hpp"
+
+#include <string>
+
+namespace basinmesh::assembly {
+
+struct FillSettings {
+  std::string tetgen = "tetgen";  // the executable (PATH is searched)
+  double time_limit = 600;        // seconds
+  double radius_edge = 0;         // TetGen's -q bound on the radius-edge ratio (0: no quality refinement)
+};
+
+struct FillResult {
+  std::vector<double> new_points;    // points TetGen added, to append after the mesh's own
+  std::vector<std::int64_t> tetra;   // 4 point ids per tetrahedron (mesh ids, then new points)
+  std::vector<std::int32_t> region;  // per tetrahedron: TetGen's region number
+  std::vector<std::int64_t> faces;   // 3 point ids per triangle that lies on a facet
+  std::vector<std::int32_t> facet;   // per triangle: its facet
+};
+
+// Throws std::runtime_error when TetGen is missing, fails (its last message is quoted) or runs
+// out of time; std::invalid_argument when its output does not keep the given points.
+FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings);
+
+}  // namespace basinmesh::assembly
