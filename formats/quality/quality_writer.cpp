@@ -10,7 +10,7 @@ class QualityWriter final : public Stage {
   static StageDescriptor describe() {
     return StageDescriptor("writers.quality", "A quality report as JSON or CSV")
         .describe(
-            "JSON: the report's scalars and every metric's summary (count, min, max, mean, P1, P5, median and "
+            "JSON: the report's scalars and every metric's summary (count, min, max, mean, P1, P5, median, P95 and "
             "its fixed-bin histogram). CSV: one row per metric summary, for diffing two runs. The format follows "
             "the extension (.json or .csv).")
         .input<QualityReport>("report", "the report to write")

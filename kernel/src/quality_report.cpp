@@ -34,6 +34,7 @@ MetricSummary QualityReport::summarize(const std::vector<double>& values, double
   s.p1 = percentile(sorted, 1);
   s.p5 = percentile(sorted, 5);
   s.median = percentile(sorted, 50);
+  s.p95 = percentile(sorted, 95);
   const double width = (high - low) / static_cast<double>(s.histogram.size());
   for (double v : sorted) {
     auto bin = static_cast<std::int64_t>(std::floor((v - low) / width));
@@ -53,6 +54,7 @@ std::string QualityReport::to_json() const {
     w.begin_object().key("name").value(m.name).key("unit").value(m.unit);
     w.key("count").value(s.count).key("min").value(s.min).key("max").value(s.max);
     w.key("mean").value(s.mean).key("p1").value(s.p1).key("p5").value(s.p5).key("median").value(s.median);
+    w.key("p95").value(s.p95);
     w.key("histogram").begin_object().key("low").value(s.histogram_low).key("high").value(s.histogram_high);
     w.key("counts").begin_array();
     for (auto c : s.histogram) w.value(c);
@@ -64,11 +66,12 @@ std::string QualityReport::to_json() const {
 
 std::string QualityReport::to_csv() const {
   std::ostringstream out;
-  out << "metric,unit,count,min,p1,p5,median,mean,max\n";
+  out << "metric,unit,count,min,p1,p5,median,p95,mean,max\n";
   for (const auto& m : metrics) {
     const auto& s = m.summary;
     out << m.name << ',' << m.unit << ',' << s.count << ',' << JsonWriter::number(s.min) << ','
         << JsonWriter::number(s.p1) << ',' << JsonWriter::number(s.p5) << ',' << JsonWriter::number(s.median) << ','
+        << JsonWriter::number(s.p95) << ','
         << JsonWriter::number(s.mean) << ',' << JsonWriter::number(s.max) << '\n';
   }
   return out.str();

@@ -102,7 +102,7 @@ class CompareWorkflow(unittest.TestCase):
         for m in self.json["metrics"]:
             for v in VARIANTS:
                 own = next(r for r in self.reports[v]["metrics"] if r["name"] == m["name"])
-                for stat in ("count", "min", "p1", "p5", "median", "mean", "max"):
+                for stat in ("count", "min", "p1", "p5", "median", "p95", "mean", "max"):
                     self.assertEqual(m["statistics"][stat]["values"][v], own[stat], (m["name"], v, stat))
                 p95 = m["statistics"]["p95"]["values"][v]
                 self.assertTrue(own["median"] <= p95 <= own["max"], (m["name"], v, p95))

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace basinmesh::compare {
@@ -138,15 +139,15 @@ TEST_F(CompareTwoVariants, AgreesWithTheSummaryOfTheReport) {
   }
 }
 
-TEST(CompareStatistics, WithoutValuesFallBackToTheSummaryAndHaveNoP95) {
+TEST(CompareStatistics, WithoutValuesFallBackToTheSummary) {
   Metric m{"orthogonality", "", {0.2, 0.4}, {}};
   m.summary = QualityReport::summarize(m.values, 0, 1, 10);
   m.values.clear();
   const MetricStats s = statistics_of(m);
   EXPECT_EQ(s.count, 2);
   EXPECT_EQ(s.max, 0.4);
-  EXPECT_TRUE(std::isnan(s.p95));
-  EXPECT_EQ(format_number(s.p95), "n/a");
+  EXPECT_EQ(s.p95, 0.4);
+  EXPECT_EQ(format_number(std::numeric_limits<double>::quiet_NaN()), "n/a");
 }
 
 TEST_F(CompareTwoVariants, PairsElementsWhenTheCountsAgree) {

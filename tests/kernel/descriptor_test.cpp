@@ -52,6 +52,7 @@ TEST(QualityReport, SummarizesWithNearestRankPercentilesAndFixedBins) {
   EXPECT_DOUBLE_EQ(s.p1, 0.01);
   EXPECT_DOUBLE_EQ(s.p5, 0.05);
   EXPECT_DOUBLE_EQ(s.median, 0.50);
+  EXPECT_DOUBLE_EQ(s.p95, 0.95);
   EXPECT_NEAR(s.mean, 0.505, 1e-12);
   ASSERT_EQ(s.histogram.size(), 10U);
   EXPECT_EQ(s.histogram.front(), 9U);  // 0.01 .. 0.09

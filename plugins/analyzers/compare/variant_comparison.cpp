@@ -232,8 +232,8 @@ std::vector<std::string> variant_labels(const std::vector<std::string>& sources,
 
 MetricStats statistics_of(const Metric& metric) {
   const MetricSummary& s = metric.summary;
-  if (!has_values(metric))  // a summary alone (a report read back): no P95
-    return {static_cast<double>(s.count), s.min, s.p1, s.p5, s.median, s.mean, kNaN, s.max};
+  if (!has_values(metric))  // a summary alone (a report read back)
+    return {static_cast<double>(s.count), s.min, s.p1, s.p5, s.median, s.mean, s.p95, s.max};
   std::vector<double> sorted(metric.values);
   std::sort(sorted.begin(), sorted.end());
   double sum = 0;

@@ -28,8 +28,7 @@ std::string_view to_string(Direction direction);
 std::vector<std::string> variant_labels(const std::vector<std::string>& sources,
                                         const std::vector<std::string>& overrides);
 
-// The statistics of a metric's table rows, in table order. NaN marks one a
-// report cannot give (P95 without per-element values).
+// The statistics of a metric's table rows, in table order (NaN: a metric without values).
 enum class Statistic { count, min, p1, p5, median, mean, p95, max };  // kFields (.cpp) follows this order
 inline constexpr Statistic kStatistics[] = {Statistic::count,  Statistic::min,  Statistic::p1,  Statistic::p5,
                                             Statistic::median, Statistic::mean, Statistic::p95, Statistic::max};

@@ -10,7 +10,7 @@ namespace basinmesh {
 
 struct MetricSummary {
   std::size_t count = 0;
-  double min = 0, max = 0, mean = 0, p1 = 0, p5 = 0, median = 0;
+  double min = 0, max = 0, mean = 0, p1 = 0, p5 = 0, median = 0, p95 = 0;
   double histogram_low = 0, histogram_high = 1;
   std::vector<std::size_t> histogram;  // fixed bins over [histogram_low, histogram_high]
 };
