@@ -388,6 +388,17 @@ class FaultBands(unittest.TestCase):
                 self.assertEqual(out.read_bytes(), again.read_bytes())
         self.assertGreater(fractions["shared"], fractions["per_horizon"])
 
+    def test_bands_refuse_lips_that_cross(self):
+        # modelA4's F1 ends inside the model and its throw grows by more than a layer along it: the
+        # lip of H1b on one side crosses that of H2b on the other. Refused, nothing written.
+        out = self.tmp / "a4.vtu"
+        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "match.placement=per_horizon",
+                            "--set", "grid.cells=[50,50]"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("fault F1fault: two of its lips cross", r.stderr)
+        self.assertIn("not supported yet", r.stderr)
+        self.assertFalse(out.exists())
+
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result
     sys.exit(0 if result.wasSuccessful() else 1)

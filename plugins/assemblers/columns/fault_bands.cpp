@@ -60,14 +60,8 @@ std::vector<std::size_t> chain(const GridStack& grids, std::size_t h, std::int16
                                   ": its walls branch (faults that meet?), not supported in fault bands yet");
     if (to.size() == 1) ends.push_back(n);
   }
-  auto on_border = [&](std::size_t n) {
-    const auto i = n % grids.ni, j = n / grids.ni;
-    return i == 0 || j == 0 || i + 1 == grids.ni || j + 1 == grids.nj;
-  };
-  if (ends.size() != 2 || !on_border(ends[0]) || !on_border(ends[1]))
-    throw std::invalid_argument(where(grids, h, f) +
-                                ": the fault ends inside the horizon; fault bands (the walls moving between "
-                                "horizons) need faults that cross every horizon, not supported yet");
+  if (ends.size() != 2)
+    throw std::invalid_argument(where(grids, h, f) + ": its walls are not one chain, not supported yet");
   std::vector<std::size_t> out{ends[0]};
   std::size_t previous = ends[0];
   while (out.size() < next.size()) {
@@ -224,24 +218,73 @@ FaultBands find_fault_bands(const GridStack& grids) {
   const std::size_t nh = grids.horizons.size(), nq = grids.nodes_per_horizon();
   FaultBands bands;
   bands.quads.assign(nh - 1, std::vector<std::uint8_t>(nq, 0));
-  VolumeMesh scratch;  // point ids are not needed here, only the copies
+  VolumeMesh scratch;  // point ids are not needed here, only the chains
   const PointIndex index(grids, scratch, 0);
   const auto lips = all_lips(grids, index);
+  auto mark = [&](std::vector<std::uint8_t>& band, std::int64_t i, std::int64_t j) {
+    if (i >= 0 && j >= 0 && i + 1 < grids.ni && j + 1 < grids.nj)
+      band[grids.node(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j))] = 1;
+  };
   for (std::size_t f = 0; f < lips.size(); ++f) {
+    const auto& fault = lips[f];
+    // Where the chains cross the horizons, the quads whose side of the fault changes.
     std::vector<std::vector<std::int8_t>> side;
-    for (std::size_t h = 0; h < nh; ++h) side.push_back(sides(grids, h, static_cast<std::int16_t>(f), lips[f][h]));
+    for (std::size_t h = 0; h < nh; ++h) side.push_back(sides(grids, h, static_cast<std::int16_t>(f), fault[h]));
+    for (std::size_t k = 0; k + 1 < nh; ++k)
+      for (std::size_t q = 0; q < nq; ++q)
+        if (side[k][q] >= 0 && side[k + 1][q] >= 0 && side[k][q] != side[k + 1][q]) bands.quads[k][q] = 1;
+    const auto& first = grids.horizons[0].xyz;
+    const Vec3 a = first[fault[0].nodes.front()], b = first[fault[0].nodes.back()];
+    auto s_of = [&](std::size_t h, std::size_t n) {
+      const Vec3& p = grids.horizons[h].xyz[n];
+      return (p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1]);
+    };
     for (std::size_t k = 0; k + 1 < nh; ++k) {
       auto& band = bands.quads[k];
-      for (std::size_t q = 0; q < nq; ++q)
-        if (side[k][q] >= 0 && side[k + 1][q] >= 0 && side[k][q] != side[k + 1][q]) band[q] = 1;
       for (const std::size_t h : {k, k + 1})
-        for (const std::size_t n : lips[f][h].nodes) {  // the (up to four) quads around every lip node
-          const auto i = n % grids.ni, j = n / grids.ni;
-          for (std::size_t dj = 0; dj < 2; ++dj)
-            for (std::size_t di = 0; di < 2; ++di)
-              if (i >= di && j >= dj && i - di + 1 < grids.ni && j - dj + 1 < grids.nj)
-                band[grids.node(static_cast<std::uint32_t>(i - di), static_cast<std::uint32_t>(j - dj))] = 1;
+        for (const std::size_t n : fault[h].nodes)  // the (up to four) quads around every lip node
+          for (std::int64_t dj = 0; dj < 2; ++dj)
+            for (std::int64_t di = 0; di < 2; ++di)
+              mark(band, static_cast<std::int64_t>(n % grids.ni) - di, static_cast<std::int64_t>(n / grids.ni) - dj);
+      // The quads the fault sweeps between the two horizons (also where it ends inside): the two
+      // chains zipped along the strike, each triangle rasterised in grid (i,j) space (a quad
+      // counts when its centre or a corner lies inside).
+      const auto& p = fault[k].nodes;
+      const auto& q = fault[k + 1].nodes;
+      auto ij = [&](std::size_t n) {
+        return std::array<double, 2>{static_cast<double>(n % grids.ni), static_cast<double>(n / grids.ni)};
+      };
+      auto triangle = [&](std::size_t u, std::size_t v, std::size_t w) {
+        const auto A = ij(u), B = ij(v), C = ij(w);
+        const double area = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+        if (std::abs(area) < 1e-12) return;
+        auto inside = [&](double x, double y) {
+          const double l1 = ((B[0] - x) * (C[1] - y) - (B[1] - y) * (C[0] - x)) / area;
+          const double l2 = ((C[0] - x) * (A[1] - y) - (C[1] - y) * (A[0] - x)) / area;
+          return l1 > 1e-9 && l2 > 1e-9 && 1 - l1 - l2 > 1e-9;
+        };
+        const auto i0 = static_cast<std::int64_t>(std::floor(std::min({A[0], B[0], C[0]}))) - 1;
+        const auto i1 = static_cast<std::int64_t>(std::ceil(std::max({A[0], B[0], C[0]})));
+        const auto j0 = static_cast<std::int64_t>(std::floor(std::min({A[1], B[1], C[1]}))) - 1;
+        const auto j1 = static_cast<std::int64_t>(std::ceil(std::max({A[1], B[1], C[1]})));
+        for (std::int64_t j = j0; j <= j1; ++j)
+          for (std::int64_t i = i0; i <= i1; ++i) {
+            const auto x = static_cast<double>(i), y = static_cast<double>(j);
+            if (inside(x + 0.5, y + 0.5) || inside(x, y) || inside(x + 1, y) || inside(x, y + 1) ||
+                inside(x + 1, y + 1))
+              mark(band, i, j);
+          }
+      };
+      std::size_t x = 0, y = 0;
+      while (x + 1 < p.size() || y + 1 < q.size()) {
+        if (y + 1 == q.size() || (x + 1 < p.size() && s_of(k, p[x + 1]) <= s_of(k + 1, q[y + 1]))) {
+          triangle(p[x], p[x + 1], q[y]);
+          ++x;
+        } else {
+          triangle(p[x], q[y + 1], q[y]);
+          ++y;
         }
+      }
     }
   }
   return bands;
@@ -379,8 +422,10 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
       if (up > 0 && down > 0) {
         char buffer[160];
         std::snprintf(buffer, sizeof buffer, ": two of its lips cross (%d points above, %d below)", up, down);
-        throw std::invalid_argument("fault " + grids.model->faults[f].name + buffer +
-                                    " (the throw changes by more than a layer along the fault), not supported yet");
+        throw std::invalid_argument(
+            "fault " + grids.model->faults[f].name + buffer +
+            " (the throw changes by more than a layer along the fault); fault bands need lips that keep "
+            "their order, not supported yet");
       }
       return down == 0;
     };

@@ -18,8 +18,8 @@ struct FaultBands {
   std::vector<std::vector<std::uint8_t>> quads;  // per layer, per quad (indexed like its node (i,j)): 1 in a band
   [[nodiscard]] bool contains(std::size_t layer, std::size_t quad) const { return quads[layer][quad] != 0; }
 };
-// Throws std::invalid_argument for a fault that does not cross a horizon from border to border
-// (ending inside, missing, or meeting another fault): not supported in bands yet.
+// Throws std::invalid_argument for a fault missing on a horizon or meeting another fault: not
+// supported in bands yet.
 FaultBands find_fault_bands(const GridStack& grids);
 
 // A facet of the surface around the bands: a polygon of point ids.
