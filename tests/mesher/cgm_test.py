@@ -356,7 +356,8 @@ class FaultBands(unittest.TestCase):
         self.assertGreater(report["cells_by_type"]["hexahedron"], 5000)
         self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.999)
         self.assertGreater(report["cells_by_type"]["tetra"], 0)
-        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.9)
+        # The cells around the band stay hexahedra: a pyramid on each face they share with it.
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.94)
         self.layers_and_sides(out, faults, (250, 300, 200, 350))
 
     def test_bands_oblique_fault(self):
@@ -379,7 +380,7 @@ class FaultBands(unittest.TestCase):
             fractions[placement] = report["hex_fraction_by_volume"]
             if placement == "per_horizon":
                 self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.95)
-                self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.70)
+                self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.75)
                 (self.tmp / "again").mkdir()
                 again = self.tmp / "again" / "a2.vtu"
                 r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(again), "--set",

@@ -124,6 +124,16 @@ std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings,
   }
   auto& layer = mesh.cell_data[0].values;
   auto& block = mesh.cell_data[1].values;
+  for (const BandPyramid& p : surface.pyramids) {
+    mesh.add_cell(CellType::pyramid, {p.nodes[0], p.nodes[1], p.nodes[2], p.nodes[3], p.nodes[4]});
+    layer.push_back(p.layer);
+    block.push_back(p.block);
+  }
+  for (const auto& [q, tag] : surface.quad_faces) {
+    mesh.face_connectivity.insert(mesh.face_connectivity.end(), q.begin(), q.end());
+    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+    mesh.face_tag.push_back(tag);
+  }
   for (std::size_t t = 0; t < tets; ++t) {
     if (of[t].first < 0)
       throw std::invalid_argument("a region of the fault bands' fill lies under no horizon; nothing was written");
@@ -285,7 +295,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   remove_unused_points(mesh);
   report.hexahedra = conformity.hexahedra;
   report.wedges = conformity.wedges;
-  report.pyramids = conformity.pyramids;
+  report.pyramids = conformity.pyramids + surface.pyramids.size();
   report.tetrahedra = conformity.tetrahedra + report.band_tetrahedra;
   report.split_cells = conformity.split_cells;
   report.fault_faces = conformity.fault_faces + surface.fault_triangles;

@@ -25,8 +25,9 @@ class ColumnAssembler final : public Stage {
             "an inverted cell. Where the fault walls move between horizons (matchers.nearest placement: "
             "per_horizon) the columns stay vertical and a fault crosses columns inside a layer: those columns, "
             "and the ones touching a lip, form the layer's fault band, filled with tetrahedra by TetGen (run as "
-            "a separate process, -pYA) inside the horizon faces, the neighbouring cells' faces (those cells cut "
-            "from their centre to meet two triangles), the box sides and the fault rebuilt from every lip of "
+            "a separate process, -pYA) inside the horizon faces, a pyramid on every face a neighbouring cell "
+            "shares with the band (the cell stays a hexahedron; where the pyramid would be poor the cell is cut "
+            "from its centre instead), the box sides and the fault rebuilt from every lip of "
             "every horizon, so both sides meet the same fault triangles. Faults there must cross every horizon "
             "from border to border.")
         .input<GridStack>("grids", "grids mapped to 3D")

@@ -1,11 +1,18 @@
 #include "fault_bands.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
+
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
 
 namespace basinmesh::assembly {
 namespace {
+
+// How far into the band the apex of a pyramid on a column cell's face goes, as a fraction of the
+// face's shortest edge (the band's tetrahedra fill around it).
+constexpr double kPyramidDepth = 0.35;
 
 constexpr std::array<std::array<int, 2>, 8> kDirection{
     {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};  // E NE N NW W SW S SE
@@ -185,7 +192,7 @@ std::vector<std::vector<Lip>> all_lips(const GridStack& grids, const PointIndex&
 
 class Surface {
  public:
-  Surface(const VolumeMesh& mesh, BandSurface& out) : mesh_(mesh), out_(out) {}
+  Surface(VolumeMesh& mesh, BandSurface& out) : mesh_(mesh), out_(out) {}
 
   [[nodiscard]] Vec3 point(std::int64_t id) const {
     const auto o = static_cast<std::size_t>(id) * 3;
@@ -200,15 +207,45 @@ class Surface {
     if (clean.size() < 3) return;
     out_.facets.push_back({std::move(clean), tag, emit, horizon, block});
   }
-  // A quad as two triangles; `shared`: a column cell has it as a face, and cuts it the same way.
-  void add_quad(const std::array<std::int64_t, 4>& q, std::int32_t tag, bool emit, bool shared,
-                std::int32_t horizon = -1, std::int32_t block = -1) {
+  // A quad as two triangles (cut along the diagonal split_quad gives).
+  void add_quad(const std::array<std::int64_t, 4>& q, std::int32_t tag, bool emit, std::int32_t horizon = -1,
+                std::int32_t block = -1) {
     for (const auto& t : split_quad(q)) add({t[0], t[1], t[2]}, tag, emit, horizon, block);
-    if (shared) out_.split_faces.insert(face_key(q));
+  }
+  // A quad face of a column cell: a pyramid on it inside the band (apex `depth` from its centre
+  // towards `inside`), whose four triangles the fill meets; where that pyramid would be poor, the
+  // column cell is cut from its centre instead and the fill meets the quad's two triangles.
+  // `tag`: the face's own tag, written by the bands when `emit`; `horizon`: see BandFacet.
+  void add_shared_quad(const std::array<std::int64_t, 4>& q, const Vec3& inside, double depth, std::int32_t layer,
+                       std::int32_t block, std::int32_t tag, bool emit, std::int32_t horizon = -1) {
+    Vec3 centre{0, 0, 0};
+    for (const auto v : q)
+      for (int d = 0; d < 3; ++d) centre[d] += point(v)[d] / 4;
+    Vec3 toward{inside[0] - centre[0], inside[1] - centre[1], inside[2] - centre[2]};
+    const double length = std::hypot(toward[0], toward[1], toward[2]);
+    const Vec3 apex{centre[0] + toward[0] / length * depth, centre[1] + toward[1] / length * depth,
+                    centre[2] + toward[2] / length * depth};
+    std::array<Vec3, 5> p{point(q[0]), point(q[1]), point(q[2]), point(q[3]), apex};
+    std::array<std::int64_t, 4> base = q;
+    if (cell_volume(CellType::pyramid, p) < 0) {
+      std::swap(base[1], base[3]);
+      std::swap(p[1], p[3]);
+    }
+    if (!(length > 0) || !(scaled_jacobian(CellType::pyramid, p) > kPoorPyramid)) {
+      add_quad(q, tag, emit, horizon, block);
+      out_.split_faces.insert(face_key(q));
+      return;
+    }
+    const auto id = static_cast<std::int64_t>(mesh_.point_count());
+    mesh_.add_point(apex);
+    out_.pyramids.push_back({{base[0], base[1], base[2], base[3], id}, layer, block});
+    for (int k = 0; k < 4; ++k) add({base[k], base[(k + 1) % 4], id}, -1, false);
+    if (emit && tag >= 0) out_.quad_faces.push_back({q, tag});
   }
 
  private:
-  const VolumeMesh& mesh_;
+  static constexpr double kPoorPyramid = 0.05;
+  VolumeMesh& mesh_;
   BandSurface& out_;
 };
 
@@ -291,7 +328,7 @@ FaultBands find_fault_bands(const GridStack& grids) {
 }
 
 BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultBands& bands,
-                         const std::vector<std::uint8_t>& halved, const VolumeMesh& mesh) {
+                         const std::vector<std::uint8_t>& halved, VolumeMesh& mesh) {
   BandSurface out;
   Surface surface(mesh, out);
   const std::size_t nh = grids.horizons.size(), nf = grids.model->faults.size();
@@ -339,10 +376,28 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
           const auto tag = static_cast<std::int32_t>(h);
           const bool emit = h == 0 || above;
           const std::int32_t labels = below ? static_cast<std::int32_t>(h) : -1;
-          if (m == 4)
-            surface.add_quad(ring, tag, emit, column_neighbour, labels, block);
-          else
+          if (m == 4 && column_neighbour) {
+            // The band's side of the face: the same quad on the band's other horizon.
+            const std::size_t other = below ? h + 1 : h - 1;
+            Vec3 inside{0, 0, 0};
+            double shortest = std::numeric_limits<double>::max();
+            for (int c = 0; c < 4; ++c) {
+              const Vec3 o = surface.point(index.id(other, i + kWhole[c].di, j + kWhole[c].dj, kWhole[c].sector));
+              const Vec3 a = surface.point(ring[c]), b = surface.point(ring[(c + 1) % 4]);
+              shortest = std::min({shortest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
+                                   std::hypot(o[0] - a[0], o[1] - a[1], o[2] - a[2])});
+              for (int d = 0; d < 3; ++d) inside[d] += o[d] / 4;
+            }
+            const HorizonGrid& upper = grids.horizons[below ? h : h - 1];
+            const std::int32_t band_block =
+                below ? block : copy_block(upper, q, node_copy(grids, upper, i, j, kWhole[0].sector));
+            surface.add_shared_quad(ring, inside, kPyramidDepth * shortest,
+                                    static_cast<std::int32_t>(below ? h : h - 1), band_block, tag, emit, labels);
+          } else if (m == 4) {
+            surface.add_quad(ring, tag, emit, labels, block);
+          } else {
             surface.add({ring[0], ring[1], ring[2]}, tag, emit, labels, block);
+          }
         }
       }
   }
@@ -371,7 +426,16 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
                   "not supported yet");
             return index.id(h, x, y, x + 1 < ni && y + 1 < nj ? 0 : x > 0 && y > 0 ? 4 : x > 0 ? 2 : 6);
           };
-          surface.add_quad({id(k, ua, va), id(k, ub, vb), id(k + 1, ub, vb), id(k + 1, ua, va)}, -1, false, true);
+          const std::array<std::int64_t, 4> face{id(k, ua, va), id(k, ub, vb), id(k + 1, ub, vb), id(k + 1, ua, va)};
+          // Towards the band cell's centre, as far as a fraction of the face's width.
+          Vec3 inside{0, 0, 0};
+          for (const std::size_t h : {k, k + 1})
+            for (const Corner& c : kWhole)
+              for (int d = 0; d < 3; ++d) inside[d] += surface.point(index.id(h, i + c.di, j + c.dj, c.sector))[d] / 8;
+          const Vec3 a = surface.point(face[0]), b = surface.point(face[1]);
+          const auto neighbour = grids.node(static_cast<std::uint32_t>(oi), static_cast<std::uint32_t>(oj));
+          surface.add_shared_quad(face, inside, kPyramidDepth * std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
+                                  static_cast<std::int32_t>(k), grids.horizons[k].block[neighbour], -1, false);
         }
       }
 

@@ -3,8 +3,8 @@
 // paper's). Between two horizons such a fault crosses columns, which hexahedra cannot follow: the
 // quads it crosses in a layer, and those touching its lips on either horizon, are that layer's
 // fault band. The bands are left out of the column cells and filled with tetrahedra
-// (tetgen_fill.hpp) inside a closed surface made of the horizon faces over the bands, the faces of
-// the column cells around them, the box sides, and the fault itself, rebuilt from its lips: every
+// (tetgen_fill.hpp) inside a closed surface made of the horizon faces over the bands, pyramids on
+// the faces of the column cells around them, the box sides, and the fault itself, rebuilt from its lips: every
 // lip of every horizon, both sides, sorted down the fault and zipped pairwise into triangles, so
 // that both sides and every layer meet the same fault triangles.
 #include "column_points.hpp"
@@ -31,14 +31,24 @@ struct BandFacet {
   std::int32_t block = -1;    // the fault block of the horizon patch there
 };
 
+// A pyramid on a column cell's quad face, its apex inside the band: the cell stays a
+// hexahedron (or wedge) and the band's tetrahedra meet the pyramid's four triangles.
+struct BandPyramid {
+  std::array<std::int64_t, 5> nodes{};  // VTK order, positive volume
+  std::int32_t layer = 0, block = -1;
+};
+
 struct BandSurface {
   std::vector<BandFacet> facets;
+  std::vector<BandPyramid> pyramids;
   std::set<FaceKey> split_faces;  // quad faces of column cells that meet the bands as two triangles
+  std::vector<std::pair<std::array<std::int64_t, 4>, std::int32_t>> quad_faces;  // tagged faces the bands write
   std::size_t fault_triangles = 0;
 };
 
 // halved: per quad, 1 where the column cells are cut along the diagonal, 2 the anti-diagonal.
+// Adds the pyramids' apexes to the mesh's points.
 BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultBands& bands,
-                         const std::vector<std::uint8_t>& halved, const VolumeMesh& mesh);
+                         const std::vector<std::uint8_t>& halved, VolumeMesh& mesh);
 
 }  // namespace basinmesh::assembly
