@@ -339,12 +339,15 @@ class FaultBands(unittest.TestCase):
             outside = np.flatnonzero((centres[:, 2] < lo - 1e-6) | (centres[:, 2] > hi + 1e-6))
             self.assertEqual(len(outside), 0, f"{block.type} cells outside their layer: {centres[outside[:3]]}")
 
+    def run_in_bands(self, out, faults, *args):
+        return self.run_text(synthetic(out, faults, (250, 300, 200, 350), fold=0).replace(
+            "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
+            "params: { placement: per_horizon }"), *args)
+
     def mesh_in_bands(self, faults, volume, rtol):
         """sources.synthetic (4 layers, flat) meshed with placement per_horizon; the checker's statistics."""
         out = self.tmp / "mesh.vtu"
-        r = self.run_text(synthetic(out, faults, (250, 300, 200, 350), fold=0).replace(
-            "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
-            "params: { placement: per_horizon }"))
+        r = self.run_in_bands(out, faults)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("in fault bands", r.stderr)
         return out, self.check(out, volume, rtol)
@@ -388,6 +391,13 @@ class FaultBands(unittest.TestCase):
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assertEqual(out.read_bytes(), again.read_bytes())
         self.assertGreater(fractions["shared"], fractions["per_horizon"])
+
+    def test_bands_without_tetgen_fail_clearly(self):
+        out = self.tmp / "mesh.vtu"
+        r = self.run_in_bands(out, [(5000, 3000, 0, 60, 120)], "--set", "assemble.tetgen=/nonexistent/tetgen")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("cannot run '/nonexistent/tetgen': is TetGen installed (Debian package tetgen)?", r.stderr)
+        self.assertFalse(out.exists())
 
     def test_bands_refuse_lips_that_cross(self):
         # modelA4's F1 ends inside the model and its throw grows by more than a layer along it: the

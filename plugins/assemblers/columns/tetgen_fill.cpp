@@ -4,6 +4,7 @@
 #include "text_scanner.hpp"
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <atomic>
@@ -23,7 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A private folder, removed with everything in it however the fill ends.
+// A private folder, removed with everything in it however the fill ends (kept, to look at
+// TetGen's input, when BASINMESH_KEEP_FILL is set).
 class ScratchFolder {
  public:
   ScratchFolder() {
@@ -54,6 +56,7 @@ std::string last_lines(const fs::path& log) {
 }
 
 // Runs `program args...` in `folder`, output to `log`; kills it after `limit` seconds.
+// posix_spawn, not fork: the stage runs beside other threads.
 void run(const std::string& program, const std::vector<std::string>& args, const fs::path& folder, const fs::path& log,
          double limit) {
   std::vector<std::string> argv_text{program};
@@ -61,18 +64,17 @@ void run(const std::string& program, const std::vector<std::string>& args, const
   std::vector<char*> argv;
   for (auto& a : argv_text) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("cannot start tetgen: ") + std::strerror(errno));
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    if (fd >= 0) {
-      ::dup2(fd, 1);
-      ::dup2(fd, 2);
-    }
-    if (::chdir(folder.c_str()) != 0) ::_exit(126);
-    ::execvp(program.c_str(), argv.data());
-    ::_exit(127);
-  }
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int failed = ::posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (failed != 0)
+    throw std::runtime_error("cannot run '" + program + "': is TetGen installed (Debian package tetgen)? (" +
+                             std::strerror(failed) + ")");
   const auto start = std::chrono::steady_clock::now();
   int status = 0;
   for (;;) {
@@ -90,7 +92,9 @@ void run(const std::string& program, const std::vector<std::string>& args, const
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
     throw std::runtime_error("cannot run '" + program + "': is TetGen installed (Debian package tetgen)?");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("tetgen failed on the fault bands: " + last_lines(log));
+    throw std::runtime_error("tetgen failed on the fault bands: " + last_lines(log) +
+                             " (with BASINMESH_KEEP_FILL=1 in the environment its input stays in " + folder.string() +
+                             ")");
 }
 
 }  // namespace
