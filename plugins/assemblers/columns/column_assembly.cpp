@@ -62,11 +62,12 @@ std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings,
     std::sort(k.begin(), k.end());
     return k;
   };
-  std::map<Key, std::size_t> labelling;  // horizon triangles with a band below
-  for (std::size_t f = 0; f < surface.facets.size(); ++f) {
-    const auto& p = surface.facets[f].polygon;
-    if (surface.facets[f].horizon >= 0 && p.size() == 3) labelling.emplace(key({p[0], p[1], p[2]}), f);
-  }
+  // TetGen's triangles on horizon facets with a band below (it may split facets inside the domain).
+  std::map<Key, std::size_t> labelling;
+  for (std::size_t f = 0; f < fill.facet.size(); ++f)
+    if (surface.facets[static_cast<std::size_t>(fill.facet[f])].horizon >= 0)
+      labelling.emplace(key({fill.faces[3 * f], fill.faces[3 * f + 1], fill.faces[3 * f + 2]}),
+                        static_cast<std::size_t>(fill.facet[f]));
   const std::size_t tets = fill.tetra.size() / 4;
   std::map<std::int32_t, std::pair<std::int32_t, std::int32_t>> label;  // region -> (layer, block)
   constexpr std::array<std::array<int, 4>, 4> kFaces{{{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}}};
