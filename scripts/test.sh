@@ -17,9 +17,11 @@ if [ $quick -eq 0 ]; then
   BUILD_DIR=$root/build-asan BUILD_TYPE=Debug "$root/scripts/build.sh" -DBASINMESH_WERROR=ON \
     -DBASINMESH_SANITIZE=address,undefined -DBASINMESH_BENCHMARKS=OFF
   # allocator_may_return_null: a file that lies about its size makes VTK ask for terabytes; VTK handles the
-  # failed allocation (and we report it), where ASan would abort by default. Leak detection is off: the
-  # mesh_files tests report leaks inside VTK/OpenMesh readers that are not yet triaged.
-  (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  # failed allocation (and we report it), where ASan would abort by default. Leaks are detected; the
+  # suppressions name only third-party ones (OpenMesh's log streams, OPM's embedded Python, VTK's legacy
+  # reader on bad files).
+  (cd "$root/build-asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1 \
+    LSAN_OPTIONS=suppressions=$root/scripts/lsan.supp UBSAN_OPTIONS=print_stacktrace=1 \
     ctest -j2 --output-on-failure --timeout 900 -LE no_sanitizer)
   echo "== fuzz the readers (${FUZZ_SECONDS:-20} s each)"
   "$root/scripts/fuzz.sh" "${FUZZ_SECONDS:-20}"
