@@ -14,8 +14,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <thread>
 
@@ -99,39 +101,69 @@ void run(const std::string& program, const std::vector<std::string>& args, const
 
 }  // namespace
 
-FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets,
-                            const FillSettings& settings) {
-  FillResult result;
-  if (facets.empty()) return result;
-  // Only the points the facets use, in ascending id: TetGen keeps its input points first and in order.
-  std::vector<std::int64_t> plc(mesh.point_count(), 0);
-  for (const auto& f : facets)
-    for (const auto v : f.polygon) plc[static_cast<std::size_t>(v)] = 1;
-  std::vector<std::int64_t> ids;
-  for (std::size_t p = 0; p < plc.size(); ++p)
-    if (plc[p]) {
-      plc[p] = static_cast<std::int64_t>(ids.size()) + 1;
-      ids.push_back(static_cast<std::int64_t>(p));
-    }
+namespace {
 
-  const ScratchFolder folder;
+// The facets in groups that share no point, each a closed surface of its own, in the order of
+// their first facets. TetGen meshes each alone: TetGen 1.5.0's boundary recovery can assert
+// ("removeedgebyflips: n >= 3") on the union where it succeeds on every part, and the parts
+// run side by side.
+std::vector<std::vector<std::size_t>> components(const VolumeMesh& mesh, const std::vector<BandFacet>& facets) {
+  std::vector<std::int64_t> lead(mesh.point_count());
+  for (std::size_t p = 0; p < lead.size(); ++p) lead[p] = static_cast<std::int64_t>(p);
+  auto find = [&](std::int64_t v) {
+    while (lead[static_cast<std::size_t>(v)] != v)
+      v = lead[static_cast<std::size_t>(v)] = lead[static_cast<std::size_t>(lead[static_cast<std::size_t>(v)])];
+    return v;
+  };
+  for (const auto& f : facets)
+    for (const auto v : f.polygon) {
+      const auto a = find(f.polygon.front()), b = find(v);
+      if (a != b) lead[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::map<std::int64_t, std::size_t> group;
+  std::vector<std::vector<std::size_t>> out;
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto [it, fresh] = group.emplace(find(facets[f].polygon.front()), out.size());
+    if (fresh) out.emplace_back();
+    out[it->second].push_back(f);
+  }
+  return out;
+}
+
+struct PartOutput {
+  std::vector<std::int64_t> ids;  // PLC point k is mesh point ids[k]
+  TetgenNodes nodes;
+  TetgenElements elements;
+  TetgenFaces faces;
+};
+
+PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
+                     const FillSettings& settings, const fs::path& folder, const std::string& stem) {
+  PartOutput out;
+  // Only the points the facets use, in ascending id: TetGen keeps its input points first and in order.
+  std::map<std::int64_t, std::int64_t> plc;
+  for (const std::size_t f : part)
+    for (const auto v : facets[f].polygon) plc.emplace(v, 0);
+  for (auto& [v, k] : plc) {
+    k = static_cast<std::int64_t>(out.ids.size()) + 1;
+    out.ids.push_back(v);
+  }
   {
-    std::FILE* out = std::fopen((folder.path() / "bands.poly").c_str(), "w");
-    if (!out) throw std::runtime_error("cannot write the fault bands' PLC in " + folder.path().string());
-    std::fprintf(out, "%zu 3 0 0\n", ids.size());
-    for (std::size_t p = 0; p < ids.size(); ++p) {
-      const double* x = &mesh.points[static_cast<std::size_t>(ids[p]) * 3];
-      std::fprintf(out, "%zu %.17g %.17g %.17g\n", p + 1, x[0], x[1], x[2]);
+    std::FILE* file = std::fopen((folder / (stem + ".poly")).c_str(), "w");
+    if (!file) throw std::runtime_error("cannot write the fault bands' PLC in " + folder.string());
+    std::fprintf(file, "%zu 3 0 0\n", out.ids.size());
+    for (std::size_t p = 0; p < out.ids.size(); ++p) {
+      const double* x = &mesh.points[static_cast<std::size_t>(out.ids[p]) * 3];
+      std::fprintf(file, "%zu %.17g %.17g %.17g\n", p + 1, x[0], x[1], x[2]);
     }
-    std::fprintf(out, "%zu 1\n", facets.size());
-    for (std::size_t f = 0; f < facets.size(); ++f) {  // marker: facet index + 1
-      std::fprintf(out, "1 0 %zu\n%zu", f + 1, facets[f].polygon.size());
-      for (const auto v : facets[f].polygon)
-        std::fprintf(out, " %lld", static_cast<long long>(plc[static_cast<std::size_t>(v)]));
-      std::fputc('\n', out);
+    std::fprintf(file, "%zu 1\n", part.size());
+    for (const std::size_t f : part) {  // marker: facet index + 1
+      std::fprintf(file, "1 0 %zu\n%zu", f + 1, facets[f].polygon.size());
+      for (const auto v : facets[f].polygon) std::fprintf(file, " %lld", static_cast<long long>(plc.at(v)));
+      std::fputc('\n', file);
     }
-    std::fprintf(out, "0\n0\n");
-    if (std::fclose(out) != 0) throw std::runtime_error("cannot write the fault bands' PLC");
+    std::fprintf(file, "0\n0\n");
+    if (std::fclose(file) != 0) throw std::runtime_error("cannot write the fault bands' PLC");
   }
   std::string switches = "-pYAQ";
   if (settings.radius_edge > 0) {
@@ -139,41 +171,80 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
     std::snprintf(q, sizeof q, "q%.6g", settings.radius_edge);
     switches += q;
   }
-  run(settings.tetgen, {switches, "bands.poly"}, folder.path(), folder.path() / "tetgen.log", settings.time_limit);
-
-  const auto node_file = folder.path() / "bands.1.node";
-  const TetgenNodes nodes = parse_tetgen_nodes(read_file(node_file), node_file);
-  const auto ele_file = folder.path() / "bands.1.ele";
-  const TetgenElements elements = parse_tetgen_elements(read_file(ele_file), ele_file, nodes);
-  const auto face_file = folder.path() / "bands.1.face";
-  const TetgenFaces faces = parse_tetgen_faces(read_file(face_file), face_file, nodes);
-
-  const std::size_t count = nodes.points.size() / 3;
-  if (count < ids.size())
+  run(settings.tetgen, {switches, stem + ".poly"}, folder, folder / (stem + ".log"), settings.time_limit);
+  const auto node_file = folder / (stem + ".1.node");
+  out.nodes = parse_tetgen_nodes(read_file(node_file), node_file);
+  const auto ele_file = folder / (stem + ".1.ele");
+  out.elements = parse_tetgen_elements(read_file(ele_file), ele_file, out.nodes);
+  const auto face_file = folder / (stem + ".1.face");
+  out.faces = parse_tetgen_faces(read_file(face_file), face_file, out.nodes);
+  if (out.nodes.points.size() / 3 < out.ids.size())
     throw std::invalid_argument("tetgen dropped points of the fault bands' surface (coincident points?)");
-  for (std::size_t p = 0; p < ids.size(); ++p)
-    for (int d = 0; d < 3; ++d)
-      if (nodes.points[3 * p + static_cast<std::size_t>(d)] !=
-          mesh.points[static_cast<std::size_t>(ids[p]) * 3 + static_cast<std::size_t>(d)])
+  for (std::size_t p = 0; p < out.ids.size(); ++p)
+    for (std::size_t d = 0; d < 3; ++d)
+      if (out.nodes.points[3 * p + d] != mesh.points[static_cast<std::size_t>(out.ids[p]) * 3 + d])
         throw std::invalid_argument("tetgen moved a point of the fault bands' surface");
-  result.new_points.assign(nodes.points.begin() + static_cast<std::ptrdiff_t>(3 * ids.size()), nodes.points.end());
-  auto mesh_id = [&](std::int64_t v) {  // v is 0-based in TetGen's numbering here
-    return static_cast<std::size_t>(v) < ids.size()
-               ? ids[static_cast<std::size_t>(v)]
-               : static_cast<std::int64_t>(mesh.point_count()) + v - static_cast<std::int64_t>(ids.size());
+  if (out.elements.cell_data.empty()) throw std::invalid_argument("tetgen gave the fault bands no region numbers");
+  return out;
+}
+
+}  // namespace
+
+FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets,
+                            const FillSettings& settings) {
+  FillResult result;
+  if (facets.empty()) return result;
+  const auto parts = components(mesh, facets);
+  const ScratchFolder folder;
+  std::vector<PartOutput> outputs(parts.size());
+  std::vector<std::exception_ptr> errors(parts.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t p; (p = next++) < parts.size();) try {
+        outputs[p] = mesh_part(mesh, facets, parts[p], settings, folder.path(), "bands" + std::to_string(p));
+      } catch (...) {
+        errors[p] = std::current_exception();
+      }
   };
-  for (const auto v : elements.connectivity) result.tetra.push_back(mesh_id(v));
-  if (elements.cell_data.empty()) throw std::invalid_argument("tetgen gave the fault bands no region numbers");
-  for (const double r : elements.cell_data.front().values) result.region.push_back(static_cast<std::int32_t>(r));
-  for (std::size_t f = 0; f < faces.tag.size(); ++f) {
-    if (faces.tag[f] < 0) continue;
-    // The markers are named marker_<m> (no basinmesh names in the file): m - 1 is the facet.
-    const std::string& name = faces.names[static_cast<std::size_t>(faces.tag[f])];
-    const long marker = std::strtol(name.c_str() + name.find('_') + 1, nullptr, 10);
-    if (marker < 1 || static_cast<std::size_t>(marker) > facets.size()) continue;
-    for (int k = 0; k < 3; ++k)
-      result.faces.push_back(mesh_id(faces.connectivity[3 * f + static_cast<std::size_t>(k)]));
-    result.facet.push_back(static_cast<std::int32_t>(marker - 1));
+  {
+    std::vector<std::jthread> workers;
+    const std::size_t n = std::min<std::size_t>(parts.size(), std::max(1U, std::thread::hardware_concurrency()));
+    for (std::size_t w = 0; w < n; ++w) workers.emplace_back(work);
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+
+  // The parts in order: their new points after the mesh's, their regions numbered apart.
+  std::int64_t first_new = static_cast<std::int64_t>(mesh.point_count());
+  std::int32_t first_region = 0;
+  for (const PartOutput& part : outputs) {
+    const std::size_t given = part.ids.size();
+    result.new_points.insert(result.new_points.end(),
+                             part.nodes.points.begin() + static_cast<std::ptrdiff_t>(3 * given),
+                             part.nodes.points.end());
+    auto mesh_id = [&](std::int64_t v) {  // v is 0-based in TetGen's numbering here
+      return static_cast<std::size_t>(v) < given ? part.ids[static_cast<std::size_t>(v)]
+                                                 : first_new + v - static_cast<std::int64_t>(given);
+    };
+    for (const auto v : part.elements.connectivity) result.tetra.push_back(mesh_id(v));
+    std::int32_t last = 0;
+    for (const double r : part.elements.cell_data.front().values) {
+      // Region 0 is TetGen's "in no region": it stays 0 (the caller labels those tetrahedra apart).
+      const auto region = static_cast<std::int32_t>(r);
+      result.region.push_back(region == 0 ? 0 : first_region + region);
+      last = std::max(last, region);
+    }
+    first_region += last;
+    for (std::size_t f = 0; f < part.faces.tag.size(); ++f) {
+      if (part.faces.tag[f] < 0) continue;
+      // The markers are named marker_<m> (no basinmesh names in the file): m - 1 is the facet.
+      const std::string& name = part.faces.names[static_cast<std::size_t>(part.faces.tag[f])];
+      const long marker = std::strtol(name.c_str() + name.find('_') + 1, nullptr, 10);
+      if (marker < 1 || static_cast<std::size_t>(marker) > facets.size()) continue;
+      for (std::size_t k = 0; k < 3; ++k) result.faces.push_back(mesh_id(part.faces.connectivity[3 * f + k]));
+      result.facet.push_back(static_cast<std::int32_t>(marker - 1));
+    }
+    first_new += static_cast<std::int64_t>(part.nodes.points.size() / 3 - given);
   }
   return result;
 }
