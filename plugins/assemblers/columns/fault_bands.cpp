@@ -38,7 +38,7 @@ struct Lip {
   std::array<std::vector<std::int64_t>, 2> point;
 };
 
-// The fault's walls on a horizon as one chain of nodes from border to border.
+// The fault's walls on a horizon as one chain of nodes, end to end (an end may lie inside the horizon).
 std::vector<std::size_t> chain(const GridStack& grids, std::size_t h, std::int16_t f) {
   const HorizonGrid& g = grids.horizons[h];
   std::map<std::size_t, std::vector<std::size_t>> next;
