@@ -332,15 +332,17 @@ class FaultBands(unittest.TestCase):
             centres = m.points[block.data].mean(axis=1)
             layer = m.cell_data["layer"][b].astype(int)
             shift = np.zeros(len(centres))
-            for x, _, _, dip, throw in faults:
-                trace = x + (-1000.0 - centres[:, 2]) / math.tan(math.radians(dip))
-                shift -= np.where(centres[:, 0] > trace, throw, 0.0)  # the hanging wall, east of the trace
+            for x, _, strike, dip, throw in faults:
+                east = strike % 360 == 0  # the hanging wall lies right of the strike: east for 0, west for 180
+                trace = x + (1 if east else -1) * (-1000.0 - centres[:, 2]) / math.tan(math.radians(dip))
+                hanging = centres[:, 0] > trace if east else centres[:, 0] < trace
+                shift -= np.where(hanging, throw, 0.0)
             lo, hi = tops[layer + 1] + shift, tops[layer] + shift
             outside = np.flatnonzero((centres[:, 2] < lo - 1e-6) | (centres[:, 2] > hi + 1e-6))
             self.assertEqual(len(outside), 0, f"{block.type} cells outside their layer: {centres[outside[:3]]}")
 
-    def run_in_bands(self, out, faults, *args):
-        return self.run_text(synthetic(out, faults, (250, 300, 200, 350), fold=0).replace(
+    def run_in_bands(self, out, faults, *args, cells=(50, 30)):
+        return self.run_text(synthetic(out, faults, (250, 300, 200, 350), fold=0, cells=cells).replace(
             "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
             "params: { placement: per_horizon }"), *args)
 
@@ -361,6 +363,16 @@ class FaultBands(unittest.TestCase):
         self.assertGreater(report["cells_by_type"]["tetra"], 0)
         # The cells around the band stay hexahedra: a pyramid on each face they share with it.
         self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.94)
+        self.layers_and_sides(out, faults, (250, 300, 200, 350))
+
+    def test_bands_three_faults(self):
+        faults = [(2500, 3000, 0, 70, 80), (5000, 3000, 180, 90, 50), (7500, 3000, 0, 60, 120)]
+        out = self.tmp / "mesh.vtu"
+        r = self.run_in_bands(out, faults, cells=(80, 40))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        report = self.check(out, synthetic_volume(faults, (250, 300, 200, 350)), 1e-9)
+        self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.999)
+        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.85)
         self.layers_and_sides(out, faults, (250, 300, 200, 350))
 
     def test_bands_oblique_fault(self):
