@@ -71,8 +71,7 @@ std::string QualityReport::to_csv() const {
     const auto& s = m.summary;
     out << m.name << ',' << m.unit << ',' << s.count << ',' << JsonWriter::number(s.min) << ','
         << JsonWriter::number(s.p1) << ',' << JsonWriter::number(s.p5) << ',' << JsonWriter::number(s.median) << ','
-        << JsonWriter::number(s.p95) << ','
-        << JsonWriter::number(s.mean) << ',' << JsonWriter::number(s.max) << '\n';
+        << JsonWriter::number(s.p95) << ',' << JsonWriter::number(s.mean) << ',' << JsonWriter::number(s.max) << '\n';
   }
   return out.str();
 }
