@@ -60,6 +60,7 @@ TetgenElements parse_tetgen_elements(std::string_view text, const std::filesyste
 
 struct TetgenFaces {
   std::vector<std::int64_t> connectivity;  // 3 point indices per face
+  std::vector<std::int64_t> marker;        // per face: its boundary marker as written (0: none)
   std::vector<std::int32_t> tag;           // index into names, -1 for marker 0 (or no marker)
   std::vector<std::string> names;          // from `# basinmesh face tag` lines, else marker_<m>
 };
@@ -78,8 +79,9 @@ struct TetgenRegion {
 };
 
 struct TetgenPlcOptions {
-  bool split_quads = false;  // a quadrangle enters as two triangles cut along its 0-2 diagonal
-  std::vector<Vec3> holes;   // a point inside each volume hole
+  bool split_quads = false;    // a quadrangle enters as two triangles cut along its 0-2 diagonal
+  bool number_facets = false;  // marker = face index + 1 (tags ignored): which face an output triangle lies on
+  std::vector<Vec3> holes;     // a point inside each volume hole
   std::vector<TetgenRegion> regions;
 };
 

@@ -74,12 +74,13 @@ TetgenPlcSummary write_tetgen_plc(const VolumeMesh& surface, const std::filesyst
   for (std::size_t f = 0; f < faces; ++f) {
     const auto* n = &surface.face_connectivity[static_cast<std::size_t>(surface.face_offsets[f])];
     const auto count = static_cast<std::size_t>(surface.face_offsets[f + 1] - surface.face_offsets[f]);
+    const std::int32_t tag = options.number_facets ? static_cast<std::int32_t>(f) : surface.face_tag[f];
     if (options.split_quads && count == 4) {
       const std::int64_t first[] = {n[0], n[1], n[2]}, second[] = {n[0], n[2], n[3]};
-      polygon(first, 3, surface.face_tag[f]);
-      polygon(second, 3, surface.face_tag[f]);
+      polygon(first, 3, tag);
+      polygon(second, 3, tag);
     } else {
-      polygon(n, count, surface.face_tag[f]);
+      polygon(n, count, tag);
     }
   }
   out.text("# part 3: holes\n").integer(static_cast<std::int64_t>(options.holes.size())).put('\n');

@@ -258,6 +258,7 @@ TetgenFaces parse_tetgen_faces(std::string_view text, const std::filesystem::pat
     }
   faces.tag.reserve(marker_of.size());
   for (auto m : marker_of) faces.tag.push_back(m == 0 ? -1 : tag_of[m]);
+  faces.marker = std::move(marker_of);
   return faces;
 }
 

@@ -95,31 +95,33 @@ std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings,
   std::vector<std::pair<std::int32_t, std::int32_t>> of(tets, {-1, -1});
   for (std::size_t t = 0; t < tets; ++t)
     if (const auto it = label.find(fill.region[t]); it != label.end() && fill.region[t] != 0) of[t] = it->second;
-  std::set<Key> on_facet;
-  for (std::size_t f = 0; f < fill.facet.size(); ++f)
-    on_facet.insert(key({fill.faces[3 * f], fill.faces[3 * f + 1], fill.faces[3 * f + 2]}));
-  std::map<Key, std::vector<std::size_t>> by_face;
-  for (std::size_t t = 0; t < tets; ++t)
-    for (const auto& [a, b, c, opposite] : kFaces) {
-      const auto* v = &fill.tetra[4 * t];
-      by_face[key({v[a], v[b], v[c]})].push_back(t);
-    }
   orphans = 0;
   for (std::size_t t = 0; t < tets; ++t) orphans += of[t].first < 0 ? 1 : 0;
-  for (bool changed = orphans > 0; changed;) {
-    changed = false;
-    for (std::size_t t = 0; t < tets; ++t) {
-      const auto* v = &fill.tetra[4 * t];
+  if (orphans > 0) {
+    std::set<Key> on_facet;
+    for (std::size_t f = 0; f < fill.facet.size(); ++f)
+      on_facet.insert(key({fill.faces[3 * f], fill.faces[3 * f + 1], fill.faces[3 * f + 2]}));
+    std::map<Key, std::vector<std::size_t>> by_face;
+    for (std::size_t t = 0; t < tets; ++t)
       for (const auto& [a, b, c, opposite] : kFaces) {
-        if (of[t].first >= 0) break;
-        const Key k = key({v[a], v[b], v[c]});
-        if (on_facet.count(k) != 0) continue;
-        for (const std::size_t u : by_face[k])
-          if (u != t && of[u].first >= 0) {
-            of[t] = of[u];
-            changed = true;
-            break;
-          }
+        const auto* v = &fill.tetra[4 * t];
+        by_face[key({v[a], v[b], v[c]})].push_back(t);
+      }
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t t = 0; t < tets; ++t) {
+        const auto* v = &fill.tetra[4 * t];
+        for (const auto& [a, b, c, opposite] : kFaces) {
+          if (of[t].first >= 0) break;
+          const Key k = key({v[a], v[b], v[c]});
+          if (on_facet.count(k) != 0) continue;
+          for (const std::size_t u : by_face[k])
+            if (u != t && of[u].first >= 0) {
+              of[t] = of[u];
+              changed = true;
+              break;
+            }
+        }
       }
     }
   }
@@ -130,11 +132,12 @@ std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings,
     layer.push_back(p.layer);
     block.push_back(p.block);
   }
-  for (const auto& [q, tag] : surface.quad_faces) {
-    mesh.face_connectivity.insert(mesh.face_connectivity.end(), q.begin(), q.end());
+  auto add_face = [&](const std::int64_t* first, const std::int64_t* last, std::int32_t tag) {
+    mesh.face_connectivity.insert(mesh.face_connectivity.end(), first, last);
     mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
     mesh.face_tag.push_back(tag);
-  }
+  };
+  for (const auto& [q, tag] : surface.quad_faces) add_face(q.data(), q.data() + 4, tag);
   for (std::size_t t = 0; t < tets; ++t) {
     if (of[t].first < 0)
       throw std::invalid_argument("a region of the fault bands' fill lies under no horizon; nothing was written");
@@ -145,11 +148,7 @@ std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings,
   }
   for (std::size_t f = 0; f < fill.facet.size(); ++f) {
     const BandFacet& facet = surface.facets[static_cast<std::size_t>(fill.facet[f])];
-    if (!facet.emit || facet.tag < 0) continue;
-    mesh.face_connectivity.insert(mesh.face_connectivity.end(), fill.faces.begin() + static_cast<std::ptrdiff_t>(3 * f),
-                                  fill.faces.begin() + static_cast<std::ptrdiff_t>(3 * f + 3));
-    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
-    mesh.face_tag.push_back(facet.tag);
+    if (facet.emit && facet.tag >= 0) add_face(&fill.faces[3 * f], &fill.faces[3 * f] + 3, facet.tag);
   }
   return tets;
 }
@@ -205,7 +204,8 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
                                     std::to_string(q / grids.ni) + "): crossing faults are not supported yet");
       if (cut) halved[q] = cut;
     }
-  const FaultBands bands = banded ? find_fault_bands(grids) : FaultBands{};
+  const FaultLips lips = banded ? fault_lips(grids, index) : FaultLips{};
+  const FaultBands bands = banded ? find_fault_bands(grids, lips) : FaultBands{};
   std::vector<ColumnCell> cells;
   for (std::size_t k = 0; k + 1 < nh; ++k) {
     const HorizonGrid& top = grids.horizons[k];
@@ -290,7 +290,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   const WeldReport weld = weld_crossing_lips(cells, pillars, settings.weld_tolerance * layer, mesh);
   report.welded = weld.pairs;
   report.largest_weld = weld.largest_move;
-  const BandSurface surface = banded ? band_surface(grids, index, bands, halved, mesh) : BandSurface{};
+  const BandSurface surface = banded ? band_surface(grids, index, lips, bands, halved, mesh) : BandSurface{};
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
   if (banded) report.band_tetrahedra = fill_bands(surface, settings.fill, mesh, report.band_orphans);
   remove_unused_points(mesh);

@@ -30,14 +30,6 @@ std::string where(const GridStack& grids, std::size_t h, std::int16_t f) {
          grids.model->horizons[h].name;
 }
 
-// One horizon's lip of one fault: its chain of grid nodes, ordered along the strike, and per
-// node the copy (and point) on its left (0) and its right (1) side.
-struct Lip {
-  std::vector<std::size_t> nodes;
-  std::array<std::vector<std::uint8_t>, 2> copy;
-  std::array<std::vector<std::int64_t>, 2> point;
-};
-
 // The fault's walls on a horizon as one chain of nodes, end to end (an end may lie inside the horizon).
 std::vector<std::size_t> chain(const GridStack& grids, std::size_t h, std::int16_t f) {
   const HorizonGrid& g = grids.horizons[h];
@@ -173,9 +165,11 @@ std::vector<std::int8_t> sides(const GridStack& grids, std::size_t h, std::int16
   return out;
 }
 
-std::vector<std::vector<Lip>> all_lips(const GridStack& grids, const PointIndex& index) {
+}  // namespace
+
+FaultLips fault_lips(const GridStack& grids, const PointIndex& index) {
   const std::size_t nf = grids.model->faults.size();
-  std::vector<std::vector<Lip>> lips(nf);  // [fault][horizon]
+  FaultLips lips(nf);
   for (std::size_t f = 0; f < nf; ++f) {
     Vec3 strike{0, 0, 0};
     for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
@@ -189,6 +183,8 @@ std::vector<std::vector<Lip>> all_lips(const GridStack& grids, const PointIndex&
   }
   return lips;
 }
+
+namespace {
 
 class Surface {
  public:
@@ -251,13 +247,10 @@ class Surface {
 
 }  // namespace
 
-FaultBands find_fault_bands(const GridStack& grids) {
+FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips) {
   const std::size_t nh = grids.horizons.size(), nq = grids.nodes_per_horizon();
   FaultBands bands;
   bands.quads.assign(nh - 1, std::vector<std::uint8_t>(nq, 0));
-  VolumeMesh scratch;  // point ids are not needed here, only the chains
-  const PointIndex index(grids, scratch, 0);
-  const auto lips = all_lips(grids, index);
   auto mark = [&](std::vector<std::uint8_t>& band, std::int64_t i, std::int64_t j) {
     if (i >= 0 && j >= 0 && i + 1 < grids.ni && j + 1 < grids.nj)
       band[grids.node(static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j))] = 1;
@@ -327,8 +320,8 @@ FaultBands find_fault_bands(const GridStack& grids) {
   return bands;
 }
 
-BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultBands& bands,
-                         const std::vector<std::uint8_t>& halved, VolumeMesh& mesh) {
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultLips& lips,
+                         const FaultBands& bands, const std::vector<std::uint8_t>& halved, VolumeMesh& mesh) {
   BandSurface out;
   Surface surface(mesh, out);
   const std::size_t nh = grids.horizons.size(), nf = grids.model->faults.size();
@@ -440,7 +433,6 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
       }
 
   // The fault: every lip (both sides, every horizon) sorted down the fault, zipped pairwise.
-  const auto lips = all_lips(grids, index);
   std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;  // lip end -> (trace, position)
   std::vector<std::vector<std::int64_t>> traces;                               // per fault, per end
   for (std::size_t f = 0; f < nf; ++f) {

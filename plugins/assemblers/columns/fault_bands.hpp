@@ -14,13 +14,24 @@
 
 namespace basinmesh::assembly {
 
+// One horizon's lip of one fault: its chain of grid nodes, ordered along the strike, and per
+// node the copy (and point) on its left (0) and its right (1) side.
+struct Lip {
+  std::vector<std::size_t> nodes;
+  std::array<std::vector<std::uint8_t>, 2> copy;
+  std::array<std::vector<std::int64_t>, 2> point;
+};
+using FaultLips = std::vector<std::vector<Lip>>;  // [fault][horizon]
+
+// Every fault's lip on every horizon. Throws std::invalid_argument for a fault missing on a
+// horizon or meeting another fault: not supported in bands yet.
+FaultLips fault_lips(const GridStack& grids, const PointIndex& index);
+
 struct FaultBands {
   std::vector<std::vector<std::uint8_t>> quads;  // per layer, per quad (indexed like its node (i,j)): 1 in a band
   [[nodiscard]] bool contains(std::size_t layer, std::size_t quad) const { return quads[layer][quad] != 0; }
 };
-// Throws std::invalid_argument for a fault missing on a horizon or meeting another fault: not
-// supported in bands yet.
-FaultBands find_fault_bands(const GridStack& grids);
+FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips);
 
 // A facet of the surface around the bands: a polygon of point ids.
 struct BandFacet {
@@ -48,7 +59,7 @@ struct BandSurface {
 
 // halved: per quad, 1 where the column cells are cut along the diagonal, 2 the anti-diagonal.
 // Adds the pyramids' apexes to the mesh's points.
-BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultBands& bands,
-                         const std::vector<std::uint8_t>& halved, VolumeMesh& mesh);
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultLips& lips,
+                         const FaultBands& bands, const std::vector<std::uint8_t>& halved, VolumeMesh& mesh);
 
 }  // namespace basinmesh::assembly

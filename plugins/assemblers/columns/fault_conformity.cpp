@@ -204,25 +204,32 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     const auto& u = c.up;
     const auto& d = c.down;
     if (!split_faces.empty() && !split) {
-      // The cell's faces, each with its tag; a quad face in split_faces meets two triangles.
-      std::vector<std::pair<std::vector<std::int64_t>, std::int32_t>> faces;
-      faces.push_back({std::vector<std::int64_t>(d.begin(), d.begin() + m), below});
-      faces.push_back({std::vector<std::int64_t>(u.begin(), u.begin() + m), above});
-      for (int e = 0; e < m; ++e) faces.push_back({{d[e], d[(e + 1) % m], u[(e + 1) % m], u[e]}, c.side_tag[e]});
-      auto cut = [&](const std::vector<std::int64_t>& f) {
-        return f.size() == 4 && split_faces.count(face_key({f[0], f[1], f[2], f[3]})) != 0;
+      // The cell's faces (corners, how many, tag); a quad face in split_faces meets two triangles.
+      struct Face {
+        std::array<std::int64_t, 4> f;
+        std::size_t size;
+        std::int32_t tag;
       };
-      if (std::any_of(faces.begin(), faces.end(), [&](const auto& f) { return cut(f.first); })) {
+      std::array<Face, 6> faces{};
+      faces[0] = {{d[0], d[1], d[2], d[3]}, static_cast<std::size_t>(m), below};
+      faces[1] = {{u[0], u[1], u[2], u[3]}, static_cast<std::size_t>(m), above};
+      for (int e = 0; e < m; ++e) faces[2 + e] = {{d[e], d[(e + 1) % m], u[(e + 1) % m], u[e]}, 4, c.side_tag[e]};
+      const auto count = static_cast<std::size_t>(2 + m);
+      auto cut = [&](const Face& f) { return f.size == 4 && split_faces.count(face_key(f.f)) != 0; };
+      if (std::any_of(faces.begin(), faces.begin() + count, cut)) {
         ++out.report.split_cells;
         const std::int64_t o = out.centre(c);
-        for (const auto& [f, tag] : faces) {
-          if (cut(f)) {
-            for (const auto& t : split_quad({f[0], f[1], f[2], f[3]})) {
+        for (std::size_t k = 0; k < count; ++k) {
+          const Face& face = faces[k];
+          const auto& f = face.f;
+          const std::int32_t tag = face.tag;
+          if (cut(face)) {
+            for (const auto& t : split_quad(f)) {
               out.tetra({t[0], t[1], t[2], o}, c);
               out.face({t[0], t[1], t[2]}, tag);
             }
-          } else if (f.size() == 4) {
-            out.pyramid({f[0], f[1], f[2], f[3]}, o, c);
+          } else if (face.size == 4) {
+            out.pyramid(f, o, c);
             out.face({f[0], f[1], f[2], f[3]}, tag);
           } else {
             out.tetra({f[0], f[1], f[2], o}, c);

@@ -91,8 +91,6 @@ void run(const std::string& program, const std::vector<std::string>& args, const
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-    throw std::runtime_error("cannot run '" + program + "': is TetGen installed (Debian package tetgen)?");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("tetgen failed on the fault bands: " + last_lines(log) +
                              " (with BASINMESH_KEEP_FILL=1 in the environment its input stays in " + folder.string() +
@@ -131,7 +129,8 @@ std::vector<std::vector<std::size_t>> components(const VolumeMesh& mesh, const s
 }
 
 struct PartOutput {
-  std::vector<std::int64_t> ids;  // PLC point k is mesh point ids[k]
+  std::vector<std::size_t> facets;  // PLC facet k is facets[k]
+  std::vector<std::int64_t> ids;    // PLC point k is mesh point ids[k]
   TetgenNodes nodes;
   TetgenElements elements;
   TetgenFaces faces;
@@ -140,31 +139,26 @@ struct PartOutput {
 PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
                      const FillSettings& settings, const fs::path& folder, const std::string& stem) {
   PartOutput out;
-  // Only the points the facets use, in ascending id: TetGen keeps its input points first and in order.
-  std::map<std::int64_t, std::int64_t> plc;
+  out.facets = part;
+  // The part as a surface of its own points (ascending mesh id: TetGen keeps its input points
+  // first and in order), each facet numbered by its place in the part.
+  std::map<std::int64_t, std::int64_t> local;
   for (const std::size_t f : part)
-    for (const auto v : facets[f].polygon) plc.emplace(v, 0);
-  for (auto& [v, k] : plc) {
-    k = static_cast<std::int64_t>(out.ids.size()) + 1;
+    for (const auto v : facets[f].polygon) local.emplace(v, 0);
+  VolumeMesh surface;
+  for (auto& [v, k] : local) {
+    k = static_cast<std::int64_t>(out.ids.size());
     out.ids.push_back(v);
+    surface.points.insert(surface.points.end(), mesh.points.begin() + 3 * v, mesh.points.begin() + 3 * v + 3);
   }
-  {
-    std::FILE* file = std::fopen((folder / (stem + ".poly")).c_str(), "w");
-    if (!file) throw std::runtime_error("cannot write the fault bands' PLC in " + folder.string());
-    std::fprintf(file, "%zu 3 0 0\n", out.ids.size());
-    for (std::size_t p = 0; p < out.ids.size(); ++p) {
-      const double* x = &mesh.points[static_cast<std::size_t>(out.ids[p]) * 3];
-      std::fprintf(file, "%zu %.17g %.17g %.17g\n", p + 1, x[0], x[1], x[2]);
-    }
-    std::fprintf(file, "%zu 1\n", part.size());
-    for (const std::size_t f : part) {  // marker: facet index + 1
-      std::fprintf(file, "1 0 %zu\n%zu", f + 1, facets[f].polygon.size());
-      for (const auto v : facets[f].polygon) std::fprintf(file, " %lld", static_cast<long long>(plc.at(v)));
-      std::fputc('\n', file);
-    }
-    std::fprintf(file, "0\n0\n");
-    if (std::fclose(file) != 0) throw std::runtime_error("cannot write the fault bands' PLC");
+  for (const std::size_t f : part) {
+    for (const auto v : facets[f].polygon) surface.face_connectivity.push_back(local.at(v));
+    surface.face_offsets.push_back(static_cast<std::int64_t>(surface.face_connectivity.size()));
+    surface.face_tag.push_back(-1);
   }
+  TetgenPlcOptions numbered;
+  numbered.number_facets = true;
+  write_tetgen_plc(surface, folder / (stem + ".poly"), numbered);
   std::string switches = "-pYAQ";
   if (settings.radius_edge > 0) {
     char q[32];
@@ -235,14 +229,11 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
       last = std::max(last, region);
     }
     first_region += last;
-    for (std::size_t f = 0; f < part.faces.tag.size(); ++f) {
-      if (part.faces.tag[f] < 0) continue;
-      // The markers are named marker_<m> (no basinmesh names in the file): m - 1 is the facet.
-      const std::string& name = part.faces.names[static_cast<std::size_t>(part.faces.tag[f])];
-      const long marker = std::strtol(name.c_str() + name.find('_') + 1, nullptr, 10);
-      if (marker < 1 || static_cast<std::size_t>(marker) > facets.size()) continue;
+    for (std::size_t f = 0; f < part.faces.marker.size(); ++f) {
+      const std::int64_t marker = part.faces.marker[f];  // the facet's place in its part, from 1
+      if (marker < 1 || static_cast<std::size_t>(marker) > part.facets.size()) continue;
       for (std::size_t k = 0; k < 3; ++k) result.faces.push_back(mesh_id(part.faces.connectivity[3 * f + k]));
-      result.facet.push_back(static_cast<std::int32_t>(marker - 1));
+      result.facet.push_back(static_cast<std::int32_t>(part.facets[static_cast<std::size_t>(marker - 1)]));
     }
     first_new += static_cast<std::int64_t>(part.nodes.points.size() / 3 - given);
   }

@@ -126,6 +126,9 @@ TEST_F(Tetgen, ReadsFilesTetgenWrote) {
   EXPECT_EQ(mesh.face_tag_names, std::vector<std::string>{"marker_5"});
   EXPECT_EQ(mesh.face_tag, (std::vector<std::int32_t>{0, -1}));
   EXPECT_TRUE(read_tetgen(dir_ / "t.ele", false).face_tag.empty());
+  const auto nodes = parse_tetgen_nodes(contents(dir_ / "t.node"), "t.node");
+  EXPECT_EQ(parse_tetgen_faces(contents(dir_ / "t.face"), "t.face", nodes).marker,
+            (std::vector<std::int64_t>{5, 0}));  // the markers as written
 }
 
 TEST_F(Tetgen, PlcFilesOfACube) {
@@ -144,10 +147,16 @@ TEST_F(Tetgen, PlcFilesOfACube) {
   EXPECT_NE(poly.find("\n48 1\n1 0 1\n3 18 19 22\n1 0 1\n3 18 22 21\n"), std::string::npos) << poly;
   EXPECT_NE(poly.find("\n1\n1 1e+09 0 0\n"), std::string::npos);
   EXPECT_NE(poly.find("\n1\n1 1001.25 1 1 7 0.5\n"), std::string::npos);
+  options = {};
+  options.number_facets = true;  // each face its own marker, whatever its tag
+  write_tetgen_plc(surface, dir_ / "numbered.poly", options);
+  const auto numbered = contents(dir_ / "numbered.poly");
+  EXPECT_NE(numbered.find("\n24 1\n1 0 1\n4 18 19 22 21\n1 0 2\n"), std::string::npos) << numbered;
+  EXPECT_NE(numbered.find("\n1 0 24\n"), std::string::npos);
   EXPECT_EQ(plc_points(surface).size(), 26U);
   EXPECT_THROW(write_tetgen_plc(surface, dir_ / "cube.off"), std::invalid_argument);
   EXPECT_THROW(write_tetgen_plc(VolumeMesh{}, dir_ / "empty.poly"), std::invalid_argument);
-  EXPECT_EQ(files(), (std::set<std::string>{"cube.poly", "cube.smesh"}));
+  EXPECT_EQ(files(), (std::set<std::string>{"cube.poly", "cube.smesh", "numbered.poly"}));
 }
 
 // The tetgen executable meshes our PLC of a closed surface: the tetrahedra fill exactly the cube,
