@@ -404,6 +404,58 @@ class FaultBands(unittest.TestCase):
                 self.assertEqual(out.read_bytes(), again.read_bytes())
         self.assertGreater(fractions["shared"], fractions["per_horizon"])
 
+    def orthogonality(self, stderr):
+        """analyzers.quality's grid orthogonality (min, mean) from a run's messages."""
+        m = re.search(r"; orthogonality min (\S+) P5 \S+ mean (\S+);", stderr)
+        self.assertIsNotNone(m, stderr)
+        return float(m.group(1)), float(m.group(2))
+
+    def test_bands_orthogonality_optimizer(self):
+        """optimizers.orthogonality (seed 001's steepest descent with the Armijo rule) between map and
+        assemble: its objective falls, the mesh stays valid and conforming with the model's volume,
+        and the same bytes come out at 1 and 2 threads."""
+        def chain(params, out):
+            return synthetic(out, [(5000, 3000, 20, 60, 120)], (250, 300, 200, 350), fold=0).replace(
+                "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
+                "params: { placement: per_horizon }").replace(
+                "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
+                "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids }" + params + " }\n"
+                "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }")
+        heave = 120 / math.tan(math.radians(60)) * 6000 / math.cos(math.radians(20))
+        outs = []
+        for threads in ("1", "2"):
+            out = self.tmp / threads / "mesh.vtu"  # one name: the VTU names its faces file
+            out.parent.mkdir()
+            r = self.run_text(chain("", out), "--threads", threads)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            before, after = map(float, re.search(r"sum of corner terms (\S+) -> (\S+) ", r.stderr).groups())
+            self.assertLess(after, 0.8 * before)
+            self.check(out, (60e6 - heave) * 1100, 1e-5)
+            outs.append(out.read_bytes())
+        self.assertEqual(outs[0], outs[1])
+
+    def test_bands_orthogonality_optimizer_on_model_a2(self):
+        """On modelA2 per_horizon with the fault neighbours free, the worst grid quad, bent by a matched
+        fault node, opens from 0.37 to above 0.5; no cell is inverted and the volume is the box's."""
+        model = self.ringmesh("modelA2")
+        text = (SOURCE / "workflows" / "cgm-optimised.yaml").read_text().replace(
+            "  assemble: { type: assemblers.columns,   in: { grids: smooth.grids } }",
+            "  orthogonalize: { type: optimizers.orthogonality, in: { grids: smooth.grids }, "
+            "params: { fault_neighbours: free } }\n"
+            "  assemble: { type: assemblers.columns,   in: { grids: orthogonalize.grids } }").replace(
+            "grids: smooth.grids } }\n  write", "grids: orthogonalize.grids } }\n  write")
+        self.assertIn("orthogonalize.grids } }\n  write", text)
+        mins = {}
+        for skip in ([], ["--skip", "orthogonalize"]):
+            out = self.tmp / f"a2{len(skip)}.vtu"
+            r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
+                              "match.placement=per_horizon", *skip)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            mins[bool(skip)] = self.orthogonality(r.stderr)[0]
+            self.check(out, BOX_VOLUME, 1e-3)
+        self.assertLess(mins[True], 0.4)
+        self.assertGreater(mins[False], 0.5)
+
     def test_bands_without_tetgen_fail_clearly(self):
         out = self.tmp / "mesh.vtu"
         r = self.run_in_bands(out, [(5000, 3000, 0, 60, 120)], "--set", "assemble.tetgen=/nonexistent/tetgen")

@@ -1,6 +1,6 @@
 find_package(CHOLMOD REQUIRED)  # cmake/FindCHOLMOD.cmake: the direct solver
 
-add_library(basinmesh_smooth_core STATIC laplacian_smoothing.cpp horizon_system.cpp system_solvers.cpp
+add_library(basinmesh_smooth_core STATIC laplacian_smoothing.cpp horizon_plan.cpp horizon_system.cpp system_solvers.cpp
                                          grid_stencil.cpp structured_multigrid.cpp)
 target_include_directories(basinmesh_smooth_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_smooth_core PUBLIC basinmesh::kernel basinmesh_map_core

@@ -1,12 +1,11 @@
 #include "laplacian_smoothing.hpp"
 
+#include "horizon_plan.hpp"
 #include "horizon_system.hpp"
-
-#include "triangle_locator.hpp"
+#include "parallel_horizons.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 namespace basinmesh::smoothing {
 namespace {
@@ -14,12 +13,7 @@ namespace {
 class HorizonSmoother {
  public:
   HorizonSmoother(const GridStack& grids, const UnfoldedHorizon& unfolded, const SmoothSettings& settings)
-      : grids_(grids), unfolded_(unfolded), settings_(settings) {
-    plan_.uv.reserve(unfolded.xyz.size());
-    for (const auto& p : unfolded.xyz) plan_.uv.push_back({p[0], p[1]});
-    plan_.triangles = unfolded.triangle_xyz;
-    locator_ = std::make_unique<mapping::TriangleLocator>(plan_);
-  }
+      : grids_(grids), plan_(unfolded), settings_(settings) {}
 
   SmoothReport run(HorizonGrid& g) {
     SmoothReport report;
@@ -44,7 +38,7 @@ class HorizonSmoother {
             ++report.kept;
           }
         }
-      if (unfolded_quads(g)) break;
+      if (unfolded_in_plan(grids_, g)) break;
       ++report.backtracks;
       if (report.backtracks > 8) {  // give up on this horizon: leave it as it was
         g.xyz = old_xyz;
@@ -59,55 +53,16 @@ class HorizonSmoother {
  private:
   // Straight above or below `target`, on the horizon's triangles of the node's own block.
   bool put_back(HorizonGrid& g, std::size_t v, const Vec2& target) const {
-    const std::int32_t block = g.block[v];
-    const auto where =
-        locator_->locate(target, 1e-9, [&](std::size_t t) { return unfolded_.triangle_block[t] == block; });
-    if (!where) return false;
-    auto l = where->barycentric;
-    double sum = 0;
-    for (double& value : l) sum += value = std::max(value, 0.0);
-    Vec3 x{0, 0, 0};
-    Vec2 uv{0, 0};
-    for (int k = 0; k < 3; ++k) {
-      const double f = l[k] / sum;
-      const Vec3& p = unfolded_.xyz[unfolded_.triangle_xyz[where->triangle][k]];
-      const Vec2& q = unfolded_.uv[unfolded_.triangles[where->triangle][k]];
-      for (int d = 0; d < 3; ++d) x[d] += f * p[d];
-      uv[0] += f * q[0];
-      uv[1] += f * q[1];
-    }
-    g.xyz[v] = x;
-    g.uv[v] = uv;
-    return true;
-  }
-
-  // Every whole quad still convex in plan.
-  [[nodiscard]] bool unfolded_quads(const HorizonGrid& g) const {
-    for (std::uint32_t j = 0; j + 1 < grids_.nj; ++j)
-      for (std::uint32_t i = 0; i + 1 < grids_.ni; ++i) {
-        const auto& walls = g.edge_fault[grids_.node(i, j)];
-        if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;
-        const std::array<std::pair<std::uint32_t, std::uint32_t>, 4> at{
-            {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
-        std::array<Vec3, 4> p{};
-        for (int k = 0; k < 4; ++k)
-          p[k] = copy_xyz(g, grids_.node(at[k].first, at[k].second),
-                          node_copy(grids_, g, at[k].first, at[k].second, 2 * k));
-        for (int k = 0; k < 4; ++k) {
-          const Vec3& o = p[k];
-          const Vec3& a = p[(k + 1) % 4];
-          const Vec3& b = p[(k + 3) % 4];
-          if (!((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]) > 0)) return false;
-        }
-      }
+    const auto landing = plan_.land(g.block[v], target);
+    if (!landing) return false;
+    g.xyz[v] = landing->xyz;
+    g.uv[v] = landing->uv;
     return true;
   }
 
   const GridStack& grids_;
-  const UnfoldedHorizon& unfolded_;
+  const HorizonPlan plan_;
   const SmoothSettings& settings_;
-  UnfoldedHorizon plan_;  // the horizon's own triangles seen from above
-  std::unique_ptr<mapping::TriangleLocator> locator_;
 };
 
 }  // namespace
@@ -116,23 +71,10 @@ GridStack smooth_laplacian(const GridStack& grids, const SmoothSettings& setting
   GridStack out = grids;
   const std::size_t nh = out.horizons.size();
   std::vector<SmoothReport> reports(nh);
-  const std::size_t workers = std::clamp<std::size_t>(static_cast<std::size_t>(settings.threads), 1, nh);
-  std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> failure(workers);
-  for (std::size_t t = 0; t < workers; ++t)
-    pool.emplace_back([&, t] {
-      try {
-        for (std::size_t h = t; h < nh; h += workers) {
-          HorizonSmoother smoother(out, grids.unfolded->horizons[h], settings);
-          reports[h] = smoother.run(out.horizons[h]);
-        }
-      } catch (...) {
-        failure[t] = std::current_exception();
-      }
-    });
-  for (auto& thread : pool) thread.join();
-  for (const auto& f : failure)
-    if (f) std::rethrow_exception(f);
+  parallel_horizons(nh, settings.threads, [&](std::size_t h) {
+    HorizonSmoother smoother(out, grids.unfolded->horizons[h], settings);
+    reports[h] = smoother.run(out.horizons[h]);
+  });
   for (const auto& r : reports) {  // merged in horizon order: the same whatever the thread count
     report.moved += r.moved;
     report.negative_weights += r.negative_weights;
