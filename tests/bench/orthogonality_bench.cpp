@@ -1,8 +1,7 @@
 // The cost of one steepest-descent step of optimizers.orthogonality: the objective's value (each
-// Armijo trial) and its gradient by forward-mode AD (Dual<8> per quad), every interior node of a
+// Armijo trial) and its gradient (closed form), every interior node of a
 // jittered 1000 x 1000 horizon free (jitter 0.1: no quad folded, so the value runs to the end).
-// Beside BM_Sweep/1000 (one Gauss-Seidel sweep of the smoother); the ratio of the two rows here
-// is the price of the automatic gradient.
+// Beside BM_Sweep/1000, one Gauss-Seidel sweep of the smoother on the same kind of grid.
 #include "jittered_grid.hpp"
 #include "orthogonality_objective.hpp"
 
@@ -24,9 +23,10 @@ Problem& problem(std::uint32_t n) {
   if (!p.objective) {
     p.grids = basinmesh::testing::jittered_grid(n, n, 0.1);  // 0.3 folds some quads
     const HorizonGrid& g = p.grids.horizons[0];
-    std::vector<std::uint8_t> free(g.flags.size());
-    for (std::size_t v = 0; v < free.size(); ++v) free[v] = !(g.flags[v] & (kBorder | kFaultPath | kCorner | kRigid));
-    p.objective = std::make_unique<OrthogonalityObjective>(p.grids, g, free, 1e-3, 1.0);
+    std::vector<std::vector<std::uint8_t>> free(1, std::vector<std::uint8_t>(g.flags.size()));
+    for (std::size_t v = 0; v < g.flags.size(); ++v)
+      free[0][v] = !(g.flags[v] & (kBorder | kFaultPath | kCorner | kRigid));
+    p.objective = std::make_unique<OrthogonalityObjective>(p.grids, free, ObjectiveWeights{});
     p.z = p.objective->variables();
   }
   return p;

@@ -1,5 +1,6 @@
 """The constrained-grid mesher end to end, every mesh judged by the independent checker
 (mesh_checker.py: corner Jacobians, face matching, exact volumes) and read back by meshio."""
+import json
 import math
 import os
 import re
@@ -404,63 +405,83 @@ class FaultBands(unittest.TestCase):
                 self.assertEqual(out.read_bytes(), again.read_bytes())
         self.assertGreater(fractions["shared"], fractions["per_horizon"])
 
-    def orthogonality(self, stderr):
-        """analyzers.quality's grid orthogonality (min, mean) from a run's messages."""
-        m = re.search(r"; orthogonality min (\S+) P5 \S+ mean (\S+);", stderr)
-        self.assertIsNotNone(m, stderr)
-        return float(m.group(1)), float(m.group(2))
-
     def test_bands_orthogonality_optimizer(self):
         """optimizers.orthogonality (seed 001's steepest descent with the Armijo rule) between map and
-        assemble: its objective falls, the mesh stays valid and conforming with the model's volume,
-        and the same bytes come out at 1 and 2 threads."""
-        def chain(params, out):
-            return synthetic(out, [(5000, 3000, 20, 60, 120)], (250, 300, 200, 350), fold=0).replace(
-                "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
-                "params: { placement: per_horizon }").replace(
-                "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
-                "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids }" + params + " }\n"
-                "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }")
+        assemble: the columns' tilt falls, the corners' does not rise, the mesh stays valid and
+        conforming with the model's volume, and the same bytes come out at 1 and 2 threads."""
+        text = synthetic("OUT", [(5000, 3000, 20, 60, 120)], (250, 300, 200, 350), fold=0).replace(
+            "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
+            "params: { placement: per_horizon }").replace(
+            "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
+            "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }\n"
+            "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }")
         heave = 120 / math.tan(math.radians(60)) * 6000 / math.cos(math.radians(20))
         outs = []
         for threads in ("1", "2"):
             out = self.tmp / threads / "mesh.vtu"  # one name: the VTU names its faces file
             out.parent.mkdir()
-            r = self.run_text(chain("", out), "--threads", threads)
+            r = self.run_text(text.replace("OUT", str(out)), "--threads", threads)
             self.assertEqual(r.returncode, 0, r.stderr)
-            before, after = map(float, re.search(r"sum of corner terms (\S+) -> (\S+) ", r.stderr).groups())
-            self.assertLess(after, 0.8 * before)
+            sums = re.search(r"sum of corner terms (\S+) -> (\S+), of column terms (\S+) -> (\S+) ", r.stderr)
+            corners_before, corners_after, columns_before, columns_after = map(float, sums.groups())
+            self.assertLessEqual(corners_after, corners_before)
+            self.assertLess(columns_after, 0.5 * columns_before)
             self.check(out, (60e6 - heave) * 1100, 1e-5)
             outs.append(out.read_bytes())
         self.assertEqual(outs[0], outs[1])
 
     def test_bands_orthogonality_optimizer_on_model_a2(self):
-        """On modelA2 per_horizon with the fault neighbours free, the worst grid quad, bent by a matched
-        fault node, opens from 0.37 to above 0.5; no cell is inverted and the volume is the box's."""
+        """workflows/cgm-per-horizon.yaml on modelA2 against the same run without its optimizer: the
+        grid's orthogonality (P5, mean) and the columns' tilt (mean, P95) better, the worst quad no
+        worse, no cell inverted, the box volume (issue 5's must-show, per horizon)."""
         model = self.ringmesh("modelA2")
-        text = (SOURCE / "workflows" / "cgm-optimised.yaml").read_text().replace(
-            "  assemble: { type: assemblers.columns,   in: { grids: smooth.grids } }",
-            "  orthogonalize: { type: optimizers.orthogonality, in: { grids: smooth.grids }, "
-            "params: { fault_neighbours: free } }\n"
-            "  assemble: { type: assemblers.columns,   in: { grids: orthogonalize.grids } }").replace(
-            "grids: smooth.grids } }\n  write", "grids: orthogonalize.grids } }\n  write")
-        self.assertIn("orthogonalize.grids } }\n  write", text)
-        mins = {}
+        text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text() + (
+            "  report:        { type: writers.quality, in: { report: quality.report }, params: { path: report.json } }\n")
+        metrics = {}
         for skip in ([], ["--skip", "orthogonalize"]):
             out = self.tmp / f"a2{len(skip)}.vtu"
+            report = self.tmp / f"a2{len(skip)}.json"
             r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
-                              "match.placement=per_horizon", *skip)
+                              f"report.path={report}", *skip)
             self.assertEqual(r.returncode, 0, r.stderr)
-            mins[bool(skip)] = self.orthogonality(r.stderr)[0]
             self.check(out, BOX_VOLUME, 1e-3)
-        self.assertLess(mins[True], 0.4)
-        self.assertGreater(mins[False], 0.5)
+            quality = json.loads(report.read_text())
+            self.assertEqual(quality["scalars"]["inverted_cells"], 0)
+            metrics[bool(skip)] = {m["name"]: m for m in quality["metrics"]}
+        plain, optimised = metrics[True], metrics[False]
+        self.assertGreater(optimised["orthogonality"]["p5"], plain["orthogonality"]["p5"])
+        self.assertGreater(optimised["orthogonality"]["mean"], plain["orthogonality"]["mean"])
+        self.assertGreaterEqual(optimised["orthogonality"]["min"], plain["orthogonality"]["min"])
+        self.assertLess(optimised["column_tilt"]["mean"], 0.8 * plain["column_tilt"]["mean"])
+        self.assertLess(optimised["column_tilt"]["p95"], 0.85 * plain["column_tilt"]["p95"])
+        self.assertLess(optimised["column_tilt"]["p95"], 10)
+        self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
+        self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
 
-    def test_bands_without_tetgen_fail_clearly(self):
+    def test_bands_fill_layer_by_layer_where_tetgen_fails(self):
+        """A part TetGen fails on is filled again layer by layer: the layers share their horizon and
+        fault facets, which -Y keeps, so the mesh is as conforming, exact and labelled as in one go."""
+        faults = [(5000, 3000, 0, 60, 120)]
         out = self.tmp / "mesh.vtu"
-        r = self.run_in_bands(out, [(5000, 3000, 0, 60, 120)], "--set", "assemble.tetgen=/nonexistent/tetgen")
+        r = self.run_in_bands(out, faults, "--set", f"assemble.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("1 parts TetGen failed on filled again layer by layer", r.stderr)
+        report = self.check(out, synthetic_volume(faults, (250, 300, 200, 350)), 1e-9)
+        self.assertGreater(report["cells_by_type"]["tetra"], 0)
+        self.layers_and_sides(out, faults, (250, 300, 200, 350))
+
+    def test_bands_fail_clearly_when_a_layer_fails_too(self):
+        out = self.tmp / "mesh.vtu"
+        env = dict(os.environ, BASINMESH_TEST_TETGEN_FAILS="always")
+        wf = self.tmp / "wf.yaml"
+        wf.write_text(synthetic(out, [(5000, 3000, 0, 60, 120)], (250, 300, 200, 350), fold=0).replace(
+            "matchers.nearest,    in: { grids: grid.grids }",
+            "matchers.nearest,    in: { grids: grid.grids }, params: { placement: per_horizon }"))
+        r = subprocess.run([BIN, "run", str(wf), "--set", f"assemble.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}"],
+                           capture_output=True, text=True, env=env, timeout=600)
         self.assertEqual(r.returncode, 1, r.stderr)
-        self.assertIn("cannot run '/nonexistent/tetgen': is TetGen installed (Debian package tetgen)?", r.stderr)
+        self.assertIn("tetgen failed on the fault bands: tetgen: tetgen.cxx:19394: int "
+                      "tetgenmesh::addsteiner4recoversegment(tetgenmesh::face*, int): Assertion `0' failed.", r.stderr)
         self.assertFalse(out.exists())
 
     def test_bands_refuse_lips_that_cross(self):

@@ -64,7 +64,10 @@ class ColumnAssembler final : public Stage {
              std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault" +
              (report.band_tetrahedra > 0
                   ? "; " + std::to_string(report.band_tetrahedra) + " tetrahedra in fault bands, " +
-                        std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour"
+                        std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour" +
+                        (report.band_parts_by_layer > 0 ? ", " + std::to_string(report.band_parts_by_layer) +
+                                                              " parts TetGen failed on filled again layer by layer"
+                                                        : std::string())
                   : std::string()) +
              "), volume " + std::to_string(report.volume) + ", min scaled Jacobian " +
              std::to_string(report.min_scaled_jacobian) + ", " + std::to_string(report.fault_faces) + " fault faces");

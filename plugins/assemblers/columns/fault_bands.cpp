@@ -201,8 +201,10 @@ class Surface {
       if (clean.empty() || clean.back() != v) clean.push_back(v);
     while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
     if (clean.size() < 3) return;
-    out_.facets.push_back({std::move(clean), tag, emit, horizon, block});
+    out_.facets.push_back({std::move(clean), tag, emit, horizon, block, layers_});
   }
+  // The layers of the facets added from now on (BandFacet::layers).
+  void in_layers(std::int32_t a, std::int32_t b = -1) { layers_ = {a, b}; }
   // A quad as two triangles (cut along the diagonal split_quad gives).
   void add_quad(const std::array<std::int64_t, 4>& q, std::int32_t tag, bool emit, std::int32_t horizon = -1,
                 std::int32_t block = -1) {
@@ -243,6 +245,7 @@ class Surface {
   static constexpr double kPoorPyramid = 0.05;
   VolumeMesh& mesh_;
   BandSurface& out_;
+  std::array<std::int32_t, 2> layers_{-1, -1};
 };
 
 }  // namespace
@@ -341,6 +344,7 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
       for (std::uint32_t i = 0; i + 1 < ni; ++i) {
         const bool above = h > 0 && in_band(h - 1, i, j), below = in_band(h, i, j);
         if (!above && !below) continue;
+        surface.in_layers(above ? static_cast<std::int32_t>(h) - 1 : -1, below ? static_cast<std::int32_t>(h) : -1);
         const std::size_t q = grids.node(i, j);
         const bool column_neighbour = (h > 0 && !above) || (h + 1 < nh && !below);
         std::uint8_t cut = g.edge_fault[q][kDiagonal] >= 0       ? 1
@@ -400,6 +404,7 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
     for (std::uint32_t j = 0; j + 1 < nj; ++j)
       for (std::uint32_t i = 0; i + 1 < ni; ++i) {
         if (!in_band(k, i, j)) continue;
+        surface.in_layers(static_cast<std::int32_t>(k));
         // The quad's sides: (corner a, corner b) of the quad, and the neighbour across.
         const std::array<std::array<std::int64_t, 6>, 4> sides{{
             {0, 0, 1, 0, static_cast<std::int64_t>(i), static_cast<std::int64_t>(j) - 1},
@@ -493,7 +498,11 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
       else
         order.emplace_back(r++, 1);
     }
+    std::array<std::int32_t, 2> side_layer{-1, -1};  // going down: below a lip of horizon h, layer h
     for (std::size_t m = 0; m + 1 < order.size(); ++m) {
+      const auto [lip_horizon, lip_side] = order[m];
+      side_layer[lip_side] = lip_horizon + 1 < nh ? static_cast<std::int32_t>(lip_horizon) : -1;
+      surface.in_layers(side_layer[0], side_layer[1] != side_layer[0] ? side_layer[1] : -1);
       const auto& p = fault_lips[order[m].first].point[order[m].second];
       const auto& q = fault_lips[order[m + 1].first].point[order[m + 1].second];
       std::size_t x = 0, y = 0;
@@ -537,6 +546,7 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
   for (std::uint32_t j = nj - 1; j > 0; --j) walls[3].push_back({0, j, 0, j - 1, 0, j - 1, 6});
   for (std::size_t k = 0; k + 1 < nh; ++k)
     for (std::size_t w = 0; w < 4; ++w) {
+      surface.in_layers(static_cast<std::int32_t>(k));
       const auto tag = static_cast<std::int32_t>(nh + nf + w);
       const auto& edges = walls[w];
       for (std::size_t e0 = 0; e0 < edges.size();) {

@@ -40,6 +40,10 @@ struct BandFacet {
   bool emit = false;          // whether the bands write its tagged face (else the column cell above does)
   std::int32_t horizon = -1;  // a horizon facet with a band below it: that layer (= horizon index), and
   std::int32_t block = -1;    // the fault block of the horizon patch there
+  // The layers whose bands it bounds: one, or two for a horizon facet between two bands and a
+  // fault facet with a different layer on each side (-1: none). Each layer's bands alone are a
+  // closed surface of the facets that name it, which the fill falls back to (tetgen_fill.hpp).
+  std::array<std::int32_t, 2> layers{-1, -1};
 };
 
 // A pyramid on a column cell's quad face, its apex inside the band: the cell stays a

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <ranges>
 #include <stdexcept>
 #include <thread>
 
@@ -47,6 +48,11 @@ class ScratchFolder {
 
  private:
   fs::path path_;
+};
+
+// TetGen ran and failed (an assertion in its boundary recovery, say): what a smaller input may avoid.
+struct TetgenFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 std::string last_lines(const fs::path& log) {
@@ -92,9 +98,8 @@ void run(const std::string& program, const std::vector<std::string>& args, const
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error("tetgen failed on the fault bands: " + last_lines(log) +
-                             " (with BASINMESH_KEEP_FILL=1 in the environment its input stays in " + folder.string() +
-                             ")");
+    throw TetgenFailed("tetgen failed on the fault bands: " + last_lines(log) +
+                       " (with BASINMESH_KEEP_FILL=1 in the environment its input stays in " + folder.string() + ")");
 }
 
 }  // namespace
@@ -184,21 +189,56 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
 
 }  // namespace
 
-FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets,
-                            const FillSettings& settings) {
+// A part's facets layer by layer: the facets that name layer L bound layer L's bands alone.
+std::vector<std::vector<std::size_t>> by_layer(const std::vector<BandFacet>& facets,
+                                               const std::vector<std::size_t>& part) {
+  std::map<std::int32_t, std::vector<std::size_t>> layers;
+  for (const std::size_t f : part)
+    for (const std::int32_t l : facets[f].layers)
+      if (l >= 0) layers[l].push_back(f);
+  std::vector<std::vector<std::size_t>> out;
+  for (auto& [l, list] : layers) out.push_back(std::move(list));
+  return out;
+}
+
+FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings,
+                            FillReport& report) {
   FillResult result;
   if (facets.empty()) return result;
-  const auto parts = components(mesh, facets);
+  // Each part meshed alone, side by side; a part TetGen fails on is meshed again layer by layer
+  // (smaller surfaces that share their horizon and fault facets, which -Y keeps as given, so the
+  // layers conform): TetGen 1.5.0's boundary recovery can assert on a part and succeed on every
+  // layer of it. Only a layer that fails too stops the fill.
+  std::vector<std::vector<std::size_t>> parts = components(mesh, facets);
   const ScratchFolder folder;
-  std::vector<PartOutput> outputs(parts.size());
+  std::vector<std::vector<PartOutput>> outputs(parts.size());
   std::vector<std::exception_ptr> errors(parts.size());
   std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> retried{0};
   auto work = [&] {
-    for (std::size_t p; (p = next++) < parts.size();) try {
-        outputs[p] = mesh_part(mesh, facets, parts[p], settings, folder.path(), "bands" + std::to_string(p));
+    for (std::size_t p; (p = next++) < parts.size();) {
+      const std::string stem = "bands" + std::to_string(p);
+      try {
+        outputs[p].push_back(mesh_part(mesh, facets, parts[p], settings, folder.path(), stem));
+        continue;
+      } catch (const TetgenFailed&) {
+        const auto layers = by_layer(facets, parts[p]);
+        if (layers.size() < 2) {
+          errors[p] = std::current_exception();
+          continue;
+        }
+        ++retried;
+        try {
+          for (std::size_t l = 0; l < layers.size(); ++l)
+            outputs[p].push_back(
+                mesh_part(mesh, facets, layers[l], settings, folder.path(), stem + "_layer" + std::to_string(l)));
+        } catch (...) {
+          errors[p] = std::current_exception();
+        }
       } catch (...) {
         errors[p] = std::current_exception();
       }
+    }
   };
   {
     std::vector<std::jthread> workers;
@@ -207,11 +247,14 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   }
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
+  report.parts = parts.size();
+  report.parts_by_layer = retried;
 
   // The parts in order: their new points after the mesh's, their regions numbered apart.
   std::int64_t first_new = static_cast<std::int64_t>(mesh.point_count());
   std::int32_t first_region = 0;
-  for (const PartOutput& part : outputs) {
+  std::vector<std::uint8_t> written(facets.size(), 0);  // a facet two layers share comes back from both
+  for (const PartOutput& part : outputs | std::views::join) {
     const std::size_t given = part.ids.size();
     result.new_points.insert(result.new_points.end(),
                              part.nodes.points.begin() + static_cast<std::ptrdiff_t>(3 * given),
@@ -229,12 +272,17 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
       last = std::max(last, region);
     }
     first_region += last;
+    std::vector<std::uint8_t> seen(facets.size(), 0);
     for (std::size_t f = 0; f < part.faces.marker.size(); ++f) {
       const std::int64_t marker = part.faces.marker[f];  // the facet's place in its part, from 1
       if (marker < 1 || static_cast<std::size_t>(marker) > part.facets.size()) continue;
+      const std::size_t facet = part.facets[static_cast<std::size_t>(marker - 1)];
+      if (written[facet]) continue;
+      seen[facet] = 1;
       for (std::size_t k = 0; k < 3; ++k) result.faces.push_back(mesh_id(part.faces.connectivity[3 * f + k]));
-      result.facet.push_back(static_cast<std::int32_t>(part.facets[static_cast<std::size_t>(marker - 1)]));
+      result.facet.push_back(static_cast<std::int32_t>(facet));
     }
+    for (std::size_t f = 0; f < facets.size(); ++f) written[f] = written[f] || seen[f];
     first_new += static_cast<std::int64_t>(part.nodes.points.size() / 3 - given);
   }
   return result;

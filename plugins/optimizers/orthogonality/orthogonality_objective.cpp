@@ -1,9 +1,11 @@
 #include "orthogonality_objective.hpp"
 
-#include <basinmesh/optim/dual.hpp>
+#include "parallel_horizons.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace basinmesh::optimization {
 namespace {
@@ -19,72 +21,133 @@ constexpr std::array<std::array<CornerAt, 3>, 2> kDiagonalPieces{
 constexpr std::array<std::array<CornerAt, 3>, 2> kAntiDiagonalPieces{
     {{{{0, 0, 0}, {1, 0, 3}, {0, 1, 6}}}, {{{1, 0, 2}, {1, 1, 4}, {0, 1, 7}}}}};
 
-template <class T>
-using Point = std::array<T, 3>;
-
-template <class T>
-T turn(const Point<T>& o, const Point<T>& a, const Point<T>& b) {
+double turn(const Vec3& o, const Vec3& a, const Vec3& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
-// cos^2 of the angle at o between a and b, raised to `exponent`.
-template <class T>
-T corner_term(const Point<T>& o, const Point<T>& a, const Point<T>& b, double exponent) {
-  const Point<T> u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, w{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
-  const T uw = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-  const T uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-  const T ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-  const T c2 = uw * uw / (uu * ww);
-  if (exponent == 1) return c2;
-  using optim::pow;
-  using std::pow;
-  return pow(c2, exponent);
+// The corner term (cos^2 + e2)^p - e2^p of the angle at o between a and b, and its gradient in
+// o, a, b. With p = 1/2 and e2 > 0 it is a smoothed |cos|: the descent then prefers a few bent
+// corners to many slightly bent ones (|x| is smooth nowhere near 0, and most corners of a Coons
+// grid are right angles).
+struct CornerTerm {
+  double value;
+  Vec3 go, ga, gb;
+};
+CornerTerm corner_term(const Vec3& o, const Vec3& a, const Vec3& b, double p, double e2, bool with_gradient) {
+  const Vec3 u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, w{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+  const double s = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  const double f = s * s / (uu * ww);
+  CornerTerm t{p == 1 ? f : std::pow(f + e2, p) - std::pow(e2, p), {}, {}, {}};
+  if (!with_gradient || f < 1e-300) return t;  // at a right angle the gradient is 0 (for p >= 1/2)
+  // d f / d u = 2 s / (U W) (w - s / U u), and symmetrically in w; d F = p (f + e2)^(p - 1) d f.
+  const double k = (p == 1 ? 1.0 : p * std::pow(f + e2, p - 1)) * 2 * s / (uu * ww);
+  for (int d = 0; d < 3; ++d) {
+    t.ga[d] = k * (w[d] - s / uu * u[d]);
+    t.gb[d] = k * (u[d] - s / ww * w[d]);
+    t.go[d] = -(t.ga[d] + t.gb[d]);
+  }
+  return t;
 }
 
 }  // namespace
 
-OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids, const HorizonGrid& g,
-                                               const std::vector<std::uint8_t>& free, double stiffness, double exponent)
-    : exponent_(exponent) {
-  std::vector<std::int32_t> var(grids.nodes_per_horizon(), -1);
-  for (std::size_t v = 0; v < var.size(); ++v)
-    if (free[v]) {
-      var[v] = static_cast<std::int32_t>(nodes_.size());
-      nodes_.push_back(v);
-      base_.push_back(g.xyz[v]);
-      slope_.push_back({0, 0});
-      start_.push_back({g.xyz[v][0], g.xyz[v][1]});
-    }
-  double length = 0;
+OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
+                                               const std::vector<std::vector<std::uint8_t>>& free,
+                                               const ObjectiveWeights& weights)
+    : weights_(weights),
+      quads_(grids.horizons.size()),
+      triangles_(grids.horizons.size()),
+      cells_(grids.horizons.size()) {
+  const std::size_t nh = grids.horizons.size(), n = grids.nodes_per_horizon();
+  std::vector<std::vector<std::int32_t>> var(nh, std::vector<std::int32_t>(n, -1));
+  for (std::size_t h = 0; h < nh; ++h)
+    for (std::size_t v = 0; v < n; ++v)
+      if (free[h][v]) {
+        var[h][v] = static_cast<std::int32_t>(nodes_.size());
+        nodes_.push_back({static_cast<std::uint32_t>(h), v});
+        const Vec3& p = grids.horizons[h].xyz[v];
+        base_.push_back(p);
+        slope_.push_back({0, 0});
+        start_.push_back({p[0], p[1]});
+      }
+  double length = 0, worst_cos = 0;  // the start's worst corner over every whole quad
   std::size_t edges = 0;
-  for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
-    for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
-      auto corner = [&](const CornerAt& c) {
-        const std::size_t v = grids.node(i + c.di, j + c.dj);
-        Corner out;
-        out.var = var[v];
-        out.fixed = copy_xyz(g, v, node_copy(grids, g, i + c.di, j + c.dj, c.sector));
-        return out;
-      };
-      const auto& walls = g.edge_fault[grids.node(i, j)];
-      if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) {
-        for (const auto& piece : walls[kDiagonal] >= 0 ? kDiagonalPieces : kAntiDiagonalPieces) {
-          Triangle t{{corner(piece[0]), corner(piece[1]), corner(piece[2])}};
-          if (t.c[0].var >= 0 || t.c[1].var >= 0 || t.c[2].var >= 0) triangles_.push_back(t);
+  for (std::size_t h = 0; h < nh; ++h) {
+    const HorizonGrid& g = grids.horizons[h];
+    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+        auto corner = [&](const CornerAt& c) {
+          const std::size_t v = grids.node(i + c.di, j + c.dj);
+          return Corner{var[h][v], copy_xyz(g, v, node_copy(grids, g, i + c.di, j + c.dj, c.sector))};
+        };
+        const auto& walls = g.edge_fault[grids.node(i, j)];
+        if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) {
+          for (const auto& piece : walls[kDiagonal] >= 0 ? kDiagonalPieces : kAntiDiagonalPieces) {
+            const Triangle t{{corner(piece[0]), corner(piece[1]), corner(piece[2])}};
+            if (t.c[0].var >= 0 || t.c[1].var >= 0 || t.c[2].var >= 0) triangles_[h].push_back(t);
+          }
+          continue;
         }
-        continue;
+        Quad q{{corner(kWhole[0]), corner(kWhole[1]), corner(kWhole[2]), corner(kWhole[3])}};
+        for (int k = 0; k < 4; ++k)
+          worst_cos = std::max(
+              worst_cos,
+              std::sqrt(corner_term(q.c[k].fixed, q.c[(k + 1) % 4].fixed, q.c[(k + 3) % 4].fixed, 1, 0, false).value));
+        for (int k = 0; k < 4; ++k) {
+          const Vec3& a = q.c[k].fixed;
+          const Vec3& b = q.c[(k + 1) % 4].fixed;
+          length += std::hypot(a[0] - b[0], a[1] - b[1]);
+          ++edges;
+        }
+        if (q.c[0].var >= 0 || q.c[1].var >= 0 || q.c[2].var >= 0 || q.c[3].var >= 0) quads_[h].push_back(q);
       }
-      Quad q{{corner(kWhole[0]), corner(kWhole[1]), corner(kWhole[2]), corner(kWhole[3])}};
-      for (int k = 0; k < 4; ++k) {
-        const Vec3& a = q.c[k].fixed;
-        const Vec3& b = q.c[(k + 1) % 4].fixed;
-        length += std::hypot(a[0] - b[0], a[1] - b[1]);
-        ++edges;
-      }
-      if (q.c[0].var >= 0 || q.c[1].var >= 0 || q.c[2].var >= 0 || q.c[3].var >= 0) quads_.push_back(q);
-    }
+  }
   if (edges && length > 0) h_ = length / static_cast<double>(edges);
-  pull_ = stiffness / (h_ * h_);
+  pull_ = weights.stiffness / (h_ * h_);
+  // The floors: no quad's orthogonality below the start's worst (|cos| grows with |theta - 90deg|),
+  // no column cell's scaled Jacobian below kCellFloor or its own start; the start's rounding kept in.
+  for (auto& quads : quads_)
+    for (Quad& q : quads) q.cos_max = worst_cos + 1e-12;
+  // Column cells between two whole quads of single-copy nodes, with a free corner.
+  for (std::size_t h = 0; h + 1 < nh; ++h) {
+    const HorizonGrid& top = grids.horizons[h];
+    const HorizonGrid& bottom = grids.horizons[h + 1];
+    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+        Hexahedron cell;
+        bool whole = true, moves = false;
+        for (int k = 0; k < 8 && whole; ++k) {
+          const CornerAt& c = kWhole[k % 4];
+          const HorizonGrid& g = k < 4 ? top : bottom;
+          const std::size_t v = grids.node(i + c.di, j + c.dj);
+          whole = node_copy_count(grids, g, i + c.di, j + c.dj) == 1 && g.edge_fault[grids.node(i, j)][kDiagonal] < 0 &&
+                  g.edge_fault[grids.node(i, j)][kAntiDiagonal] < 0;
+          cell.c[k] = Corner{var[k < 4 ? h : h + 1][v], g.xyz[v]};
+          moves = moves || cell.c[k].var >= 0;
+        }
+        if (!whole || !moves) continue;
+        const double start = min_scaled_jacobian(cell, {});
+        if (!(start > 0)) continue;  // not a hexahedron the assembler builds (it cuts or collapses it)
+        cell.floor = std::min(kCellFloor, start - 1e-12);
+        cells_[h].push_back(cell);
+      }
+  }
+  // Column edges with a free end; nodes with several copies (on a fault) have no single column.
+  for (std::size_t h = 0; weights.verticality > 0 && h + 1 < nh; ++h) {
+    const HorizonGrid& top = grids.horizons[h];
+    const HorizonGrid& bottom = grids.horizons[h + 1];
+    for (std::uint32_t j = 0; j < grids.nj; ++j)
+      for (std::uint32_t i = 0; i < grids.ni; ++i) {
+        const std::size_t v = grids.node(i, j);
+        if (var[h][v] < 0 && var[h + 1][v] < 0) continue;
+        if (node_copy_count(grids, top, i, j) != 1 || node_copy_count(grids, bottom, i, j) != 1) continue;
+        const double dz = top.xyz[v][2] - bottom.xyz[v][2];
+        if (!(std::abs(dz) > 1e-9 * h_)) continue;
+        columns_.push_back({{var[h][v], top.xyz[v]}, {var[h + 1][v], bottom.xyz[v]}, 1 / (dz * dz)});
+      }
+  }
 }
 
 void OrthogonalityObjective::linearise(std::size_t k, const Vec3& base, const Vec2& slope) {
@@ -108,71 +171,136 @@ Vec3 OrthogonalityObjective::at(const Corner& c, const std::vector<double>& z) c
   return {x, y, base_[k][2] + slope_[k][0] * (x - base_[k][0]) + slope_[k][1] * (y - base_[k][1])};
 }
 
-bool OrthogonalityObjective::folded(const std::vector<double>& z) const {
-  for (const Quad& q : quads_) {
+bool OrthogonalityObjective::folded(std::size_t horizon, const std::vector<double>& z) const {
+  for (const Quad& q : quads_[horizon]) {
     std::array<Vec3, 4> p{};
     for (int k = 0; k < 4; ++k) p[k] = at(q.c[k], z);
-    for (int k = 0; k < 4; ++k)
-      if (!(turn(p[k], p[(k + 1) % 4], p[(k + 3) % 4]) > 0)) return true;
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 &o = p[k], &a = p[(k + 1) % 4], &b = p[(k + 3) % 4];
+      if (!(turn(o, a, b) > 0) || std::sqrt(corner_term(o, a, b, 1, 0, false).value) > q.cos_max) return true;
+    }
   }
-  for (const Triangle& t : triangles_)
+  for (const Triangle& t : triangles_[horizon])
     if (!(turn(at(t.c[0], z), at(t.c[1], z), at(t.c[2], z)) > 0)) return true;
+  for (const Hexahedron& c : cells_[horizon])
+    if (!(min_scaled_jacobian(c, z) >= c.floor)) return true;
   return false;
 }
 
-double OrthogonalityObjective::corner_sum(const std::vector<double>& z) const {
+// Over the 8 corners, det(e1, e2, e3) / (|e1| |e2| |e3|), the column edge taken downwards (the
+// hexahedron's own orientation); z empty: at the start.
+double OrthogonalityObjective::min_scaled_jacobian(const Hexahedron& c, const std::vector<double>& z) const {
+  std::array<Vec3, 8> p{};
+  for (int k = 0; k < 8; ++k) p[k] = z.empty() ? c.c[k].fixed : at(c.c[k], z);
+  double worst = 1;
+  for (int k = 0; k < 8; ++k) {
+    // The corner's three edges: along its quad (counter-clockwise, then back) and along its column.
+    const int base = k < 4 ? 0 : 4;
+    const Vec3& o = p[k];
+    const Vec3& a = p[base + (k + 1) % 4];
+    const Vec3& b = p[base + (k + 3) % 4];
+    const Vec3& up = p[(k + 4) % 8];
+    const Vec3 e1{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, e2{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+    const Vec3 e3{up[0] - o[0], up[1] - o[1], up[2] - o[2]};
+    const double det = e1[0] * (e2[1] * e3[2] - e2[2] * e3[1]) - e1[1] * (e2[0] * e3[2] - e2[2] * e3[0]) +
+                       e1[2] * (e2[0] * e3[1] - e2[1] * e3[0]);
+    // e1 x e2 points up; the column edge goes down from the upper quad, up from the lower one.
+    const double norms =
+        std::sqrt((e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]) * (e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]) *
+                  (e3[0] * e3[0] + e3[1] * e3[1] + e3[2] * e3[2]));
+    worst = std::min(worst, (k < 4 ? -det : det) / norms);
+  }
+  return worst;
+}
+
+double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector<double>& z,
+                                          std::vector<double>* g) const {
   double sum = 0;
-  for (const Quad& q : quads_) {
+  for (const Quad& q : quads_[horizon]) {
     std::array<Vec3, 4> p{};
     for (int k = 0; k < 4; ++k) p[k] = at(q.c[k], z);
-    for (int k = 0; k < 4; ++k) sum += corner_term(p[k], p[(k + 1) % 4], p[(k + 3) % 4], exponent_);
+    for (int k = 0; k < 4; ++k) {
+      const int a = (k + 1) % 4, b = (k + 3) % 4;
+      const CornerTerm t =
+          corner_term(p[k], p[a], p[b], weights_.exponent, weights_.epsilon * weights_.epsilon, g != nullptr);
+      sum += t.value;
+      if (!g) continue;
+      // Into the plan variables: the height moves with them along the linearised horizon.
+      auto add = [&](const Corner& c, const Vec3& gp) {
+        if (c.var < 0) return;
+        const auto n = static_cast<std::size_t>(c.var);
+        (*g)[2 * n] += gp[0] + slope_[n][0] * gp[2];
+        (*g)[2 * n + 1] += gp[1] + slope_[n][1] * gp[2];
+      };
+      add(q.c[k], t.go);
+      add(q.c[a], t.ga);
+      add(q.c[b], t.gb);
+    }
   }
   return sum;
 }
 
-double OrthogonalityObjective::value(const std::vector<double>& z) const {
-  if (folded(z)) return std::numeric_limits<double>::infinity();
-  double sum = corner_sum(z);
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const double dx = z[2 * k] - start_[k][0], dy = z[2 * k + 1] - start_[k][1];
-    sum += pull_ * (dx * dx + dy * dy);
+double OrthogonalityObjective::column_sum(const std::vector<double>& z, std::vector<double>* g) const {
+  const double p = weights_.exponent, e2 = weights_.epsilon * weights_.epsilon;
+  double sum = 0;
+  for (const Column& c : columns_) {
+    const Vec3 a = at(c.top, z), b = at(c.bottom, z);
+    const double dx = a[0] - b[0], dy = a[1] - b[1];
+    const double t2 = (dx * dx + dy * dy) * c.inverse_dz2;  // tan^2 of the tilt
+    sum += weights_.verticality * (p == 1 ? t2 : std::pow(t2 + e2, p) - std::pow(e2, p));
+    if (!g) continue;
+    // d/dxy of F(t2) = F'(t2) 2 dxy / dz^2, F as for the corners.
+    const double k = weights_.verticality * (p == 1 ? 1.0 : p * std::pow(t2 + e2, p - 1)) * 2 * c.inverse_dz2;
+    for (const auto& [corner, sign] : {std::pair{&c.top, 1.0}, std::pair{&c.bottom, -1.0}}) {
+      if (corner->var < 0) continue;
+      const auto n = static_cast<std::size_t>(corner->var);
+      (*g)[2 * n] += sign * k * dx;
+      (*g)[2 * n + 1] += sign * k * dy;
+    }
   }
   return sum;
 }
+
+double OrthogonalityObjective::pull_sum(const std::vector<double>& z, std::vector<double>* g) const {
+  double sum = 0;
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    const double dx = z[2 * k] - start_[k][0], dy = z[2 * k + 1] - start_[k][1];
+    sum += pull_ * (dx * dx + dy * dy);
+    if (!g) continue;
+    (*g)[2 * k] += 2 * pull_ * dx;
+    (*g)[2 * k + 1] += 2 * pull_ * dy;
+  }
+  return sum;
+}
+
+double OrthogonalityObjective::evaluate(const std::vector<double>& z, std::vector<double>* g) const {
+  const std::size_t nh = quads_.size();
+  std::vector<double> sums(nh, 0.0);
+  std::vector<std::uint8_t> folds(nh, 0);
+  if (g) g->assign(z.size(), 0.0);
+  smoothing::parallel_horizons(nh, weights_.threads, [&](std::size_t h) {
+    folds[h] = folded(h, z);
+    if (!folds[h]) sums[h] = corner_sum(h, z, g);  // each horizon writes only its own variables
+  });
+  double sum = 0;
+  for (std::size_t h = 0; h < nh; ++h) {
+    if (folds[h]) return std::numeric_limits<double>::infinity();
+    sum += sums[h];
+  }
+  return sum + column_sum(z, g) + pull_sum(z, g);
+}
+
+double OrthogonalityObjective::value(const std::vector<double>& z) const { return evaluate(z, nullptr); }
 
 double OrthogonalityObjective::gradient(const std::vector<double>& z, std::vector<double>& g) const {
-  using D = optim::Dual<8>;  // a quad's four corners, x and y each
-  g.assign(z.size(), 0.0);
-  double sum = 0;
-  for (const Quad& q : quads_) {
-    std::array<Point<D>, 4> p{};
-    for (int k = 0; k < 4; ++k) {
-      const Vec3 x = at(q.c[k], z);
-      if (q.c[k].var < 0) {
-        p[k] = {D(x[0]), D(x[1]), D(x[2])};
-        continue;
-      }
-      const auto n = static_cast<std::size_t>(q.c[k].var);
-      const D px = D::variable(x[0], 2 * k), py = D::variable(x[1], 2 * k + 1);
-      p[k] = {px, py, D(base_[n][2]) + slope_[n][0] * (px - base_[n][0]) + slope_[n][1] * (py - base_[n][1])};
-    }
-    D total;
-    for (int k = 0; k < 4; ++k) total += corner_term(p[k], p[(k + 1) % 4], p[(k + 3) % 4], exponent_);
-    sum += total.v;
-    for (int k = 0; k < 4; ++k)
-      if (q.c[k].var >= 0) {
-        const auto n = static_cast<std::size_t>(q.c[k].var);
-        g[2 * n] += total.d[static_cast<std::size_t>(2 * k)];
-        g[2 * n + 1] += total.d[static_cast<std::size_t>(2 * k + 1)];
-      }
-  }
-  for (std::size_t k = 0; k < nodes_.size(); ++k) {
-    const double dx = z[2 * k] - start_[k][0], dy = z[2 * k + 1] - start_[k][1];
-    sum += pull_ * (dx * dx + dy * dy);
-    g[2 * k] += 2 * pull_ * dx;
-    g[2 * k + 1] += 2 * pull_ * dy;
-  }
-  return folded(z) ? std::numeric_limits<double>::infinity() : sum;
+  return evaluate(z, &g);
+}
+
+OrthogonalityObjective::Terms OrthogonalityObjective::terms(const std::vector<double>& z) const {
+  Terms t;
+  for (std::size_t h = 0; h < quads_.size(); ++h) t.corners += corner_sum(h, z, nullptr);
+  t.columns = column_sum(z, nullptr);
+  return t;
 }
 
 }  // namespace basinmesh::optimization

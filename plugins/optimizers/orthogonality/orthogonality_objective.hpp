@@ -1,14 +1,28 @@
 #pragma once
-// The orthogonality of one horizon grid as a smooth objective (seed 000 §2.1's measure, seed 001's
-// optimisation): over every corner of every whole quad that a free node touches, the squared
-// cosine of the corner's angle in 3D, plus a pull of every free node towards where it started,
-//   J(z) = sum_corners cos^2(theta)  +  stiffness * sum_free |xy - xy_start|^2 / h^2,
-// h the grid's mean edge length in plan. The variables z are the free nodes' plan positions; a free
-// node's height follows the plane of the horizon triangle under it (linearise: the optimizer
-// lands the nodes on the horizon between rounds), so the angles are those of the 3D grid, which
-// is what analyzers.quality measures. J is +infinity where a quad, or a triangle of a quad a fault
-// cuts along its diagonal, would fold in plan: a descent never leaves a folded cell.
-// The pull keeps the columns the aligner and the smoother made vertical from drifting apart.
+// The grid quality of a whole stack as one smooth objective (seed 000 §2.1's measures, seed 001's
+// optimisation), over the free nodes' plan positions z:
+//   J(z) = sum over the corners of the whole quads free nodes touch of F(cos^2 theta)
+//        + verticality * sum over the column edges free nodes touch of F(tan^2 tilt)
+//        + stiffness * sum over the free nodes of |xy - xy_start|^2 / h^2,
+// F(x) = (x + epsilon^2)^exponent - epsilon^(2 exponent), theta the corner's angle in 3D, tilt
+// the column edge's angle to the vertical (|dxy|/dz, dz frozen at the start), h the mean edge
+// length in plan. F(x) = x by default; exponent 1/2 with epsilon > 0 is a smoothed |.|, which
+// prefers a few bent corners (tilted columns) to many slightly bent ones. Both quality terms are squared sines or
+// tangents of an angle error, so verticality = 1 weighs a degree of tilt like a degree of corner.
+// A free node's height follows the plane of the horizon triangle under it (linearise: the
+// optimizer lands the nodes on their horizon between rounds), so the angles are those of the 3D
+// grid that analyzers.quality measures. J is +infinity where a quad, or a triangle of a quad a
+// fault cuts along its diagonal, would fold in plan, where a quad's orthogonality would fall below
+// the worst at the start (the sum may fall by trading one corner for many, the worst quad may not
+// get worse), or a column cell between two whole quads (the hexahedra assemblers.columns builds)
+// would have a scaled Jacobian below kCellFloor, or below its own if it started lower. (A floor
+// the descent's direction pushes against stops it; the worst quad is fixed on a faulted model,
+// the worst cell need not be, so cells get the bound the issue sets instead.)
+//
+// The gradient is the closed form of the corner and column terms (tests check it against
+// forward-mode AD, basinmesh/optim/dual.hpp, and finite differences): it runs at every step.
+// Horizons are evaluated in parallel and summed in horizon order, so J and its gradient are the
+// same bytes at any thread count.
 #include <basinmesh/data/grid_stack.hpp>
 
 #include <cstdint>
@@ -16,14 +30,31 @@
 
 namespace basinmesh::optimization {
 
+struct ObjectiveWeights {
+  double exponent = 1;     // of F
+  double epsilon = 0;      // of F: with exponent 1/2, |x| above epsilon, quadratic below
+  double verticality = 1;  // of the column terms
+  double stiffness = 1e-3;
+  int threads = 1;
+};
+
 class OrthogonalityObjective {
  public:
-  // free[v]: grid node v may move; its position now is where the pull pulls it back to.
-  OrthogonalityObjective(const GridStack& grids, const HorizonGrid& g, const std::vector<std::uint8_t>& free,
-                         double stiffness, double exponent);
+  static constexpr double kCellFloor = 0.2;  // a column hexahedron's scaled Jacobian
+  struct Node {
+    std::uint32_t horizon;
+    std::size_t node;
+  };
+  struct Terms {
+    double corners = 0, columns = 0;
+  };
 
-  // The free nodes, in variable order (variable 2k, 2k+1 are node k's plan x and y).
-  [[nodiscard]] const std::vector<std::size_t>& nodes() const { return nodes_; }
+  // free[h][v]: node v of horizon h may move (it has one copy); where it is now is the start.
+  OrthogonalityObjective(const GridStack& grids, const std::vector<std::vector<std::uint8_t>>& free,
+                         const ObjectiveWeights& weights);
+
+  // The free nodes, in variable order (variables 2k and 2k + 1 are node k's plan x and y).
+  [[nodiscard]] const std::vector<Node>& nodes() const { return nodes_; }
   // Node k's height is base z + slope . (xy - base xy) until the next call.
   void linearise(std::size_t k, const Vec3& base, const Vec2& slope);
   [[nodiscard]] std::vector<double> variables() const;  // the linearisation points
@@ -32,8 +63,7 @@ class OrthogonalityObjective {
 
   [[nodiscard]] double value(const std::vector<double>& z) const;
   double gradient(const std::vector<double>& z, std::vector<double>& g) const;
-  // The cosine part alone at z (what the pull does not count), for the report.
-  [[nodiscard]] double corner_sum(const std::vector<double>& z) const;
+  [[nodiscard]] Terms terms(const std::vector<double>& z) const;  // the two quality sums at z
 
  private:
   struct Corner {
@@ -42,21 +72,39 @@ class OrthogonalityObjective {
   };
   struct Quad {
     std::array<Corner, 4> c;  // counter-clockwise
+    double cos_max = 1;       // |cos| of every corner stays below: the start's worst
   };
   struct Triangle {
     std::array<Corner, 3> c;
   };
+  struct Column {
+    Corner top, bottom;
+    double inverse_dz2;  // 1 / dz^2, dz frozen at the start
+  };
+  struct Hexahedron {
+    std::array<Corner, 8> c;  // the upper quad counter-clockwise seen from above, then the lower one
+    double floor = 0;         // every corner's scaled Jacobian stays above
+  };
   [[nodiscard]] Vec3 at(const Corner& c, const std::vector<double>& z) const;
-  [[nodiscard]] bool folded(const std::vector<double>& z) const;
+  [[nodiscard]] bool folded(std::size_t horizon, const std::vector<double>& z) const;
+  [[nodiscard]] double min_scaled_jacobian(const Hexahedron& c, const std::vector<double>& z) const;
+  // Horizon h's corner sum, and with g its gradient added (h's variables only).
+  double corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g) const;
+  double column_sum(const std::vector<double>& z, std::vector<double>* g) const;
+  double pull_sum(const std::vector<double>& z, std::vector<double>* g) const;
+  // Sums every part; +infinity if a horizon folds.
+  double evaluate(const std::vector<double>& z, std::vector<double>* g) const;
 
-  std::vector<std::size_t> nodes_;
+  ObjectiveWeights weights_;
+  std::vector<Node> nodes_;
   std::vector<Vec3> base_;
   std::vector<Vec2> slope_, start_;
-  std::vector<Quad> quads_;
-  std::vector<Triangle> triangles_;  // checked for folds only
-  double h_ = 1;                     // mean edge length in plan
-  double pull_ = 0;                  // stiffness / h^2
-  double exponent_ = 1;              // each corner's term is (cos^2)^exponent
+  std::vector<std::vector<Quad>> quads_;          // per horizon
+  std::vector<std::vector<Triangle>> triangles_;  // per horizon, checked for folds only
+  std::vector<Column> columns_;
+  std::vector<std::vector<Hexahedron>> cells_;  // per upper horizon: column cells with a free corner
+  double h_ = 1;                                // mean edge length in plan
+  double pull_ = 0;                             // stiffness / h^2
 };
 
 }  // namespace basinmesh::optimization

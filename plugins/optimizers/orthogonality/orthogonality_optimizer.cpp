@@ -13,6 +13,10 @@
 namespace basinmesh::optimization {
 namespace {
 
+// Quads whose orthogonality is within this share of the way from the stack's worst to 1 keep
+// their corners where they are.
+constexpr double kHeldMargin = 0.1;
+
 bool next_to_fault(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
   for (std::uint32_t jj = j ? j - 1 : 0; jj <= std::min(j + 1, grids.nj - 1); ++jj)
     for (std::uint32_t ii = i ? i - 1 : 0; ii <= std::min(i + 1, grids.ni - 1); ++ii)
@@ -27,15 +31,16 @@ double corner_angle(const Vec3& o, const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(c, -1.0, 1.0));
 }
 
-// The nodes that may move: not on the border, a fault path or a split, and at most `reach` rings
-// from a quad whose orthogonality (analyzers.quality's: worst corner, 1 - |theta - 90deg| / 90deg)
-// is below `threshold`. Far from every bent quad there is nothing to straighten, and moving the
-// nodes there would only cost time and columns.
-std::vector<std::uint8_t> free_nodes(const GridStack& grids, const HorizonGrid& g, const OrthogonalitySettings& s) {
-  const std::uint32_t ni = grids.ni, nj = grids.nj;
-  std::vector<int> rings(grids.nodes_per_horizon(), -1);  // distance to a bent quad, -1: farther than reach
-  for (std::uint32_t j = 0; j + 1 < nj; ++j)
-    for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+double tilt_degrees(const Vec3& a, const Vec3& b) {
+  return std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
+}
+
+// Every whole quad's orthogonality (analyzers.quality's: worst corner, 1 - |theta - 90deg| / 90deg),
+// indexed like its node (i,j); 2 for a quad a fault cuts along its diagonal and the last row and column.
+std::vector<double> quad_orthogonality(const GridStack& grids, const HorizonGrid& g) {
+  std::vector<double> quality(grids.nodes_per_horizon(), 2.0);
+  for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+    for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
       const auto& walls = g.edge_fault[grids.node(i, j)];
       if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;
       const std::array<Vec3, 4> p = smoothing::quad_corners(grids, g, i, j);
@@ -43,8 +48,37 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, const HorizonGrid& 
       for (int k = 0; k < 4; ++k)
         q = std::min(q, 1 - std::abs(corner_angle(p[k], p[(k + 1) % 4], p[(k + 3) % 4]) - std::numbers::pi / 2) /
                                 (std::numbers::pi / 2));
-      if (q < s.threshold)
-        for (std::uint32_t c = 0; c < 4; ++c) rings[grids.node(i + (c == 1 || c == 2), j + (c >= 2))] = 0;
+      quality[grids.node(i, j)] = q;
+    }
+  return quality;
+}
+
+// Horizon h's nodes that may move: interior, not on a fault path, and at most `reach` rings from
+// a quad whose orthogonality is below `threshold` or from a node whose column edge up or down
+// tilts more than `tilt_threshold` (far from all of those there is nothing to straighten); and
+// not a corner of a quad whose orthogonality is below `held`, the stack's worst and those close
+// to it, which the objective keeps from getting worse (a node of one would stop the descent as
+// soon as the descent's direction bent that quad further).
+std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, const std::vector<double>& quality,
+                                     double held, const OrthogonalitySettings& s) {
+  const HorizonGrid& g = grids.horizons[h];
+  const std::uint32_t ni = grids.ni, nj = grids.nj;
+  std::vector<int> rings(grids.nodes_per_horizon(), -1);  // distance to something off, -1: farther than reach
+  std::vector<std::uint8_t> hold(grids.nodes_per_horizon(), 0);
+  for (std::uint32_t j = 0; j + 1 < nj; ++j)
+    for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+      const double q = quality[grids.node(i, j)];
+      for (std::uint32_t c = 0; c < 4; ++c) {
+        const std::size_t v = grids.node(i + (c == 1 || c == 2), j + (c >= 2));
+        if (q < s.threshold) rings[v] = 0;
+        if (q < held) hold[v] = 1;
+      }
+    }
+  if (s.verticality > 0)
+    for (const std::size_t other : {h - 1, h + 1}) {
+      if (other >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
+      for (std::size_t v = 0; v < rings.size(); ++v)
+        if (tilt_degrees(g.xyz[v], grids.horizons[other].xyz[v]) > s.tilt_threshold) rings[v] = 0;
     }
   for (int r = 1; r <= s.reach; ++r)
     for (std::uint32_t j = 0; j < nj; ++j)
@@ -61,30 +95,72 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, const HorizonGrid& 
   for (std::uint32_t j = 0; j < nj; ++j)
     for (std::uint32_t i = 0; i < ni; ++i) {
       const std::size_t v = grids.node(i, j);
-      free[v] = rings[v] >= 0 && !(g.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) &&
+      free[v] = rings[v] >= 0 && !hold[v] && !(g.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) &&
                 (s.free_fault_neighbours || !next_to_fault(grids, g, i, j));
     }
   return free;
 }
 
-OrthogonalityReport optimize_horizon(const GridStack& grids, const UnfoldedHorizon& unfolded, HorizonGrid& g,
-                                     const OrthogonalitySettings& settings) {
-  OrthogonalityReport report;
-  OrthogonalityObjective objective(grids, g, free_nodes(grids, g, settings), settings.stiffness, settings.exponent);
+}  // namespace
+
+GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,
+                                 OrthogonalityReport& report) {
+  GridStack out = grids;
+  const std::size_t nh = out.horizons.size();
+  std::vector<std::vector<double>> quality(nh);
+  smoothing::parallel_horizons(nh, settings.threads,
+                               [&](std::size_t h) { quality[h] = quad_orthogonality(out, out.horizons[h]); });
+  double worst = 1;
+  for (const auto& q : quality) worst = std::min(worst, *std::min_element(q.begin(), q.end()));
+  std::vector<std::vector<std::uint8_t>> free(nh);
+  smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
+    free[h] = free_nodes(out, h, quality[h], worst + kHeldMargin * (1 - worst), settings);
+  });
+  OrthogonalityObjective objective(
+      out, free, {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness, settings.threads});
   const auto& nodes = objective.nodes();
   report.free = nodes.size();
-  if (nodes.empty()) return report;
-  const smoothing::HorizonPlan plan(unfolded);
-  // Linearised at the nodes' own positions: the objective is exact there.
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const Vec3& p = g.xyz[nodes[k]];
-    const auto landing = plan.land(g.block[nodes[k]], {p[0], p[1]});
-    objective.linearise(k, p, landing ? landing->slope : Vec2{0, 0});
-  }
+  if (nodes.empty()) return out;
+  std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(nh);
+  std::vector<std::size_t> first(nh + 1, nodes.size());  // horizon h's nodes: [first[h], first[h + 1])
+  for (std::size_t k = nodes.size(); k-- > 0;) first[nodes[k].horizon] = k;
+  for (std::size_t h = nh; h-- > 0;) first[h] = std::min(first[h], first[h + 1]);
+  // Every node landed at plan position xy (or left where it is when that leaves its block), and the
+  // objective linearised there; returns the landings refused. At the start (move false) the nodes
+  // stay exactly where they are and only the slopes under them are found.
+  std::vector<Vec2> slope(nodes.size());
+  auto land = [&](const std::vector<double>& z, OrthogonalityObjective& o, bool move) {
+    std::vector<std::size_t> kept(nh, 0);
+    smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
+      if (first[h] == first[h + 1]) return;
+      if (!plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);
+      HorizonGrid& g = out.horizons[h];
+      for (std::size_t k = first[h]; k < first[h + 1]; ++k) {
+        const std::size_t v = nodes[k].node;
+        auto landing = plans[h]->land(g.block[v], {z[2 * k], z[2 * k + 1]});
+        if (landing && move) {
+          g.xyz[v] = landing->xyz;
+          g.uv[v] = landing->uv;
+        } else if (!landing) {
+          ++kept[h];
+          landing = plans[h]->land(g.block[v], {g.xyz[v][0], g.xyz[v][1]});
+        }
+        slope[k] = landing ? landing->slope : Vec2{0, 0};
+      }
+    });
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      o.linearise(k, out.horizons[nodes[k].horizon].xyz[nodes[k].node], slope[k]);
+    std::size_t sum = 0;
+    for (const std::size_t n : kept) sum += n;
+    return sum;
+  };
+  land(objective.variables(), objective, false);
   std::vector<double> z = objective.variables();
   double current = objective.value(z);
-  report.before = report.after = objective.corner_sum(z);
-  if (!std::isfinite(current)) return report;  // folded already: leave it to the assembler's checks
+  const auto before = objective.terms(z);
+  report.corners_before = report.corners_after = before.corners;
+  report.columns_before = report.columns_after = before.columns;
+  if (!std::isfinite(current)) return out;  // folded already: left to the assembler's checks
   optim::DescentSettings descent;
   descent.max_iterations = settings.max_iterations;
   double rho = objective.step_scale();
@@ -94,31 +170,13 @@ OrthogonalityReport optimize_horizon(const GridStack& grids, const UnfoldedHoriz
     report.halvings += static_cast<std::size_t>(d.halvings);
     if (d.iterations == 0) break;
     rho = d.step;
-    // Land every node on the horizon; one that would leave its block stays where it was.
-    const std::vector<Vec3> old_xyz = g.xyz;
-    const std::vector<Vec2> old_uv = g.uv;
-    std::vector<Vec2> slope(nodes.size());
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const std::size_t v = nodes[k];
-      const auto landing = plan.land(g.block[v], {z[2 * k], z[2 * k + 1]});
-      if (landing) {
-        g.xyz[v] = landing->xyz;
-        g.uv[v] = landing->uv;
-        slope[k] = landing->slope;
-      } else {
-        ++kept;
-        const auto here = plan.land(g.block[v], {g.xyz[v][0], g.xyz[v][1]});
-        slope[k] = here ? here->slope : Vec2{0, 0};
-      }
-    }
+    const GridStack previous = out;
     OrthogonalityObjective landed = objective;
-    for (std::size_t k = 0; k < nodes.size(); ++k) landed.linearise(k, g.xyz[nodes[k]], slope[k]);
+    const std::size_t kept = land(z, landed, true);
     const std::vector<double> exact = landed.variables();
     const double value = landed.value(exact);
-    if (!(value < current)) {  // folded, or worse once on the horizon: undo the round
-      g.xyz = old_xyz;
-      g.uv = old_uv;
+    if (!(value < current)) {  // folded, or worse once on the horizons: undo the round
+      out = previous;
       ++report.undone;
       break;
     }
@@ -126,30 +184,10 @@ OrthogonalityReport optimize_horizon(const GridStack& grids, const UnfoldedHoriz
     current = value;
     objective = std::move(landed);
     z = exact;
-    report.after = objective.corner_sum(z);
   }
-  return report;
-}
-
-}  // namespace
-
-GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,
-                                 OrthogonalityReport& report) {
-  GridStack out = grids;
-  const std::size_t nh = out.horizons.size();
-  std::vector<OrthogonalityReport> reports(nh);
-  smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
-    reports[h] = optimize_horizon(out, grids.unfolded->horizons[h], out.horizons[h], settings);
-  });
-  for (const auto& r : reports) {  // merged in horizon order: the same whatever the thread count
-    report.free += r.free;
-    report.iterations += r.iterations;
-    report.halvings += r.halvings;
-    report.kept += r.kept;
-    report.undone += r.undone;
-    report.before += r.before;
-    report.after += r.after;
-  }
+  const auto after = objective.terms(z);
+  report.corners_after = after.corners;
+  report.columns_after = after.columns;
   return out;
 }
 

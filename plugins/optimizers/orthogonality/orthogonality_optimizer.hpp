@@ -1,36 +1,43 @@
 #pragma once
-// optimizers.orthogonality: every horizon's free nodes moved in plan to lower the objective of
-// orthogonality_objective.hpp (squared corner cosines in 3D, and a pull back to the start), by
-// steepest descent with the Armijo rule (seed 001), the gradient by forward-mode automatic
-// differentiation. Between rounds the nodes land on their own horizon inside their own fault block
-// (HorizonPlan) and the heights are linearised again; a round whose landed grid is not better
-// than the one before it, or is folded in plan, is undone. The grid that comes out is never worse
-// than the one that went in, by the objective, and never folded.
+// optimizers.orthogonality: the free nodes of every horizon moved in plan to lower the objective
+// of orthogonality_objective.hpp (squared corner cosines and squared column tilts in 3D, and a
+// pull back to the start) by steepest descent with the Armijo rule (seed 001). The free nodes are
+// the interior ones within `reach` rings of a quad or column that is off: a quad whose
+// orthogonality is below `threshold`, a column edge tilted more than `tilt_threshold`. Between
+// rounds the nodes land on their own horizon inside their own fault block (HorizonPlan) and the
+// heights are linearised again; a round whose landed stack is not better than the one before it,
+// or is folded in plan, is undone. The stack that comes out is never worse than the one that
+// went in, by the objective, and never folded.
 //
-// Why not a Laplacian: harmonic smoothing spreads the distortion a matched fault node makes, and
-// on modelA2 lowers the mean orthogonality (0.986 -> 0.984 with per_horizon); this minimises it.
+// Why not only a Laplacian: harmonic smoothing spreads the distortion a matched fault node or an
+// aligned border node makes, and on modelA2 lowers the mean orthogonality (0.986 -> 0.984 with
+// per_horizon); this lowers the angle errors themselves, the columns' and the corners' at once.
 #include <basinmesh/data/grid_stack.hpp>
 
 namespace basinmesh::optimization {
 
 struct OrthogonalitySettings {
-  double stiffness = 1e-3;             // the pull towards the start, per squared mean edge length
-  double exponent = 1;                 // each corner counts (cos^2)^exponent: above 1 the worst corners weigh more
-  bool free_fault_neighbours = false;  // the nodes beside a fault path move too
-  double threshold = 0.9;              // quads with a worse orthogonality are the ones straightened
-  int reach = 3;                       // rings of nodes around them that move
-  int rounds = 3;                      // landings on the horizon
-  int max_iterations = 30;             // descent steps per round
-  int threads = 1;                     // horizons in parallel; the result does not depend on it
+  double exponent = 0.5;              // of F (see the objective): with epsilon, a smoothed |.|
+  double epsilon = 1e-3;              // of F
+  double verticality = 10;            // weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)
+  double stiffness = 1e-3;            // the pull towards the start, per squared mean edge length
+  bool free_fault_neighbours = true;  // the nodes beside a fault path move too
+  double threshold = 1;               // quads with a worse orthogonality are straightened (1: all)
+  double tilt_threshold = 1.0;        // degrees: column edges tilted more are straightened
+  int reach = 3;                      // rings of nodes around those that move
+  int rounds = 3;                     // landings on the horizons
+  int max_iterations = 30;            // descent steps per round
+  int threads = 1;                    // horizons in parallel; the result does not depend on it
 };
 
 struct OrthogonalityReport {
-  std::size_t free = 0;          // nodes that may move, over all horizons
-  std::size_t iterations = 0;    // accepted descent steps
-  std::size_t halvings = 0;      // Armijo step halvings
-  std::size_t kept = 0;          // landings refused (off the node's block): the node stayed
-  std::size_t undone = 0;        // rounds undone
-  double before = 0, after = 0;  // sum of the corner terms over the quads free nodes touch
+  std::size_t free = 0;                          // nodes that may move, over all horizons
+  std::size_t iterations = 0;                    // accepted descent steps
+  std::size_t halvings = 0;                      // Armijo step halvings
+  std::size_t kept = 0;                          // landings refused (off the node's block): the node stayed
+  std::size_t undone = 0;                        // rounds undone
+  double corners_before = 0, corners_after = 0;  // sum of the corner terms the free nodes touch
+  double columns_before = 0, columns_after = 0;  // sum of tan^2(tilt) over their column edges
 };
 
 GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,

@@ -1,4 +1,4 @@
-// optimizers.orthogonality: every horizon grid made more orthogonal in 3D (seed 001's steepest descent).
+// optimizers.orthogonality: the grids' corners and columns straightened in 3D (seed 001's steepest descent).
 #include "orthogonality_optimizer.hpp"
 
 #include <basinmesh/plugin.hpp>
@@ -11,34 +11,45 @@ class OrthogonalityOptimizer final : public Stage {
  public:
   static StageDescriptor describe() {
     return StageDescriptor("optimizers.orthogonality",
-                           "Grid orthogonality by steepest descent with the Armijo rule (seed 001)")
+                           "Grid orthogonality and verticality by steepest descent with the Armijo rule (seed 001)")
         .describe(
-            "Moves the free nodes (not on the border, a fault path or a split; beside a fault path only if "
-            "fault_neighbours is free; at most `reach` rings from a quad whose orthogonality is below "
-            "`threshold`) in plan to lower the sum over the corners of every grid quad of "
-            "cos^2 of the corner's 3D angle (to the power `exponent`), plus `stiffness` times the squared "
-            "move in units of the mean edge length, which keeps aligned columns together. Steepest descent "
-            "with the Armijo rule, the gradient by forward-mode automatic differentiation; a step that "
-            "would fold a quad in plan is halved like one that does not lower the objective. After each "
-            "round the nodes land on their own horizon inside their own fault block and the heights are "
+            "Moves the free nodes in plan to lower, over the grid quads and column edges they touch, the sum "
+            "of F(cos^2) of every quad corner's 3D angle plus `verticality` times F(tan^2) of every column "
+            "edge's tilt, F(x) = (x + epsilon^2)^exponent - epsilon^(2 exponent), plus `stiffness` times "
+            "each node's squared move in units of the mean edge length. Free nodes: not on the border, a "
+            "fault path or a split, beside a fault path only if fault_neighbours is free, and at most "
+            "`reach` rings from a quad whose orthogonality is below `threshold` or a column edge tilted "
+            "more than `tilt_threshold` degrees (the defaults free every such node). Steepest descent with "
+            "the Armijo rule (seed 001) on the whole stack; a step is halved like one that does not lower "
+            "the objective when it would fold a quad in plan, or take a quad's orthogonality or a column "
+            "hexahedron's scaled Jacobian below the worst at the start. After each round "
+            "the nodes land on their own horizon inside their own fault block and the heights are "
             "linearised again; a round that is not better once landed is undone, so the output is never "
-            "worse than the input by the objective, and never folded. Horizons run in parallel; the result "
-            "does not depend on the thread count. Put it after smoothers.laplacian: the smoother aligns "
-            "columns, this straightens the corners the matched fault nodes bent.")
+            "worse than the input by the objective. Horizons are evaluated in parallel; the result does "
+            "not depend on the thread count.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors moved")
+        .param<double>("verticality", 10.0, "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)")
+        .range(0, 1e6)
         .param<double>("stiffness", 1e-3, "pull towards the start, per squared mean edge length")
         .range(0, 1e6)
-        .param<double>("exponent", 1.0, "each corner counts (cos^2)^exponent; above 1 the worst corners weigh more")
+        .param<double>("exponent", 0.5,
+                       "of F(x) = (x + epsilon^2)^exponent - epsilon^(2 exponent): 1 the squares (the worst "
+                       "corners weigh most), 1/2 with epsilon > 0 a smoothed |x|, which prefers a few bent corners "
+                       "and tilted columns to many slightly bent ones (the default: on modelA2 it is the one that "
+                       "lowers no quantile of orthogonality)")
         .range(0.5, 8)
-        .param<std::string>("fault_neighbours", "fixed",
-                            "the nodes beside a fault path: fixed (safe: the cut cells and the fault bands keep their "
-                            "corners) or free (on modelA2 per_horizon the worst quad goes from 0.37 to 0.55, but a "
-                            "synthetic oblique fault then gets an inverted pyramid, which the assembler refuses)")
+        .param<double>("epsilon", 1e-3, "of F: where the smoothed |x| turns quadratic (a cosine, a tangent)")
+        .range(0, 1)
+        .param<std::string>("fault_neighbours", "free",
+                            "the nodes beside a fault path: free (they straighten the quads a matched node bent) or "
+                            "fixed")
         .choices({"fixed", "free"})
-        .param<double>("threshold", 0.9,
+        .param<double>("threshold", 1.0,
                        "quads whose orthogonality (worst corner, 1 - |θ - 90°|/90°) is below this are straightened")
         .range(0, 1)
+        .param<double>("tilt_threshold", 1.0, "column edges tilted more than this (degrees) are straightened")
+        .range(0, 90)
         .param<std::int64_t>("reach", 3, "rings of nodes around those quads that move")
         .range(0, 1e6)
         .param<std::int64_t>("rounds", 3, "landings on the horizon (relinearisations)")
@@ -50,18 +61,22 @@ class OrthogonalityOptimizer final : public Stage {
   void run(RunContext& ctx) override {
     const auto& p = ctx.params();
     OrthogonalitySettings settings;
+    settings.verticality = p.real("verticality");
     settings.stiffness = p.real("stiffness");
     settings.exponent = p.real("exponent");
+    settings.epsilon = p.real("epsilon");
     settings.free_fault_neighbours = p.string("fault_neighbours") == "free";
     settings.threshold = p.real("threshold");
+    settings.tilt_threshold = p.real("tilt_threshold");
     settings.reach = static_cast<int>(p.integer("reach"));
     settings.rounds = static_cast<int>(p.integer("rounds"));
     settings.max_iterations = static_cast<int>(p.integer("max_iterations"));
     settings.threads = ctx.threads();
     OrthogonalityReport report;
     auto grids = optimize_orthogonality(*ctx.in<GridStack>("grids"), settings, report);
-    char sums[96];
-    std::snprintf(sums, sizeof sums, "sum of corner terms %.6g -> %.6g", report.before, report.after);
+    char sums[160];
+    std::snprintf(sums, sizeof sums, "sum of corner terms %.6g -> %.6g, of column terms %.6g -> %.6g",
+                  report.corners_before, report.corners_after, report.columns_before, report.columns_after);
     ctx.info(std::to_string(report.free) + " free nodes, " + sums + " (" + std::to_string(report.iterations) +
              " steps, " + std::to_string(report.halvings) + " step halvings, " + std::to_string(report.undone) +
              " rounds undone, " + std::to_string(report.kept) + " landings refused)");

@@ -1,0 +1,18 @@
+# The constrained-grid mesher with the paper's placement: each horizon's fault path on its own
+# nearest grid line (matchers.nearest placement: per_horizon), so the columns stay vertical and the
+# cells a fault crosses inside a layer are filled by TetGen (assemblers.columns' fault bands); the
+# grids' corners and columns straightened by optimizers.orthogonality (seed 001's steepest
+# descent) before the cells are built.
+#   basinmesh run workflows/cgm-per-horizon.yaml --set read.path=model.ml --set write.path=out.vtu
+basinmesh: 1
+name: cgm-per-horizon
+stages:
+  read:          { type: readers.gocad,        params: { path: model.ml } }
+  unfold:        { type: unfolders.harmonic,   in: { model: read.model } }
+  grid:          { type: gridders.coons,       in: { model: unfold.model }, params: { cells: [100, 100] } }
+  match:         { type: matchers.nearest,     in: { grids: grid.grids }, params: { placement: per_horizon } }
+  map:           { type: mappers.barycentric,  in: { grids: match.grids } }
+  orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }
+  assemble:      { type: assemblers.columns,   in: { grids: orthogonalize.grids } }
+  quality:       { type: analyzers.quality,    in: { mesh: assemble.mesh, grids: orthogonalize.grids } }
+  write:         { type: writers.vtu,          in: { mesh: quality.mesh }, params: { path: mesh.vtu } }
