@@ -31,18 +31,31 @@ double turn(const Vec3& o, const Vec3& a, const Vec3& b) {
 // grid are right angles).
 struct CornerTerm {
   double value;
+  double cos2;  // cos^2 of the angle itself
   Vec3 go, ga, gb;
 };
+
+// F(x) = (x + e2)^p - e2^p, and F'(x); p = 1/2 (the default) without pow.
+double shaped(double x, double p, double e2) {
+  if (p == 1) return x;
+  if (p == 0.5) return std::sqrt(x + e2) - std::sqrt(e2);
+  return std::pow(x + e2, p) - std::pow(e2, p);
+}
+double shaped_slope(double x, double p, double e2) {
+  if (p == 1) return 1;
+  if (p == 0.5) return 0.5 / std::sqrt(x + e2);
+  return p * std::pow(x + e2, p - 1);
+}
 CornerTerm corner_term(const Vec3& o, const Vec3& a, const Vec3& b, double p, double e2, bool with_gradient) {
   const Vec3 u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, w{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
   const double s = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
   const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
   const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
   const double f = s * s / (uu * ww);
-  CornerTerm t{p == 1 ? f : std::pow(f + e2, p) - std::pow(e2, p), {}, {}, {}};
+  CornerTerm t{shaped(f, p, e2), f, {}, {}, {}};
   if (!with_gradient || f < 1e-300) return t;  // at a right angle the gradient is 0 (for p >= 1/2)
-  // d f / d u = 2 s / (U W) (w - s / U u), and symmetrically in w; d F = p (f + e2)^(p - 1) d f.
-  const double k = (p == 1 ? 1.0 : p * std::pow(f + e2, p - 1)) * 2 * s / (uu * ww);
+  // d f / d u = 2 s / (U W) (w - s / U u), and symmetrically in w; d F = F'(f) d f.
+  const double k = shaped_slope(f, p, e2) * 2 * s / (uu * ww);
   for (int d = 0; d < 3; ++d) {
     t.ga[d] = k * (w[d] - s / uu * u[d]);
     t.gb[d] = k * (u[d] - s / ww * w[d]);
@@ -94,7 +107,7 @@ OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
         for (int k = 0; k < 4; ++k)
           worst_cos = std::max(
               worst_cos,
-              std::sqrt(corner_term(q.c[k].fixed, q.c[(k + 1) % 4].fixed, q.c[(k + 3) % 4].fixed, 1, 0, false).value));
+              std::sqrt(corner_term(q.c[k].fixed, q.c[(k + 1) % 4].fixed, q.c[(k + 3) % 4].fixed, 1, 0, false).cos2));
         for (int k = 0; k < 4; ++k) {
           const Vec3& a = q.c[k].fixed;
           const Vec3& b = q.c[(k + 1) % 4].fixed;
@@ -171,20 +184,12 @@ Vec3 OrthogonalityObjective::at(const Corner& c, const std::vector<double>& z) c
   return {x, y, base_[k][2] + slope_[k][0] * (x - base_[k][0]) + slope_[k][1] * (y - base_[k][1])};
 }
 
-bool OrthogonalityObjective::folded(std::size_t horizon, const std::vector<double>& z) const {
-  for (const Quad& q : quads_[horizon]) {
-    std::array<Vec3, 4> p{};
-    for (int k = 0; k < 4; ++k) p[k] = at(q.c[k], z);
-    for (int k = 0; k < 4; ++k) {
-      const Vec3 &o = p[k], &a = p[(k + 1) % 4], &b = p[(k + 3) % 4];
-      if (!(turn(o, a, b) > 0) || std::sqrt(corner_term(o, a, b, 1, 0, false).value) > q.cos_max) return true;
-    }
-  }
+bool OrthogonalityObjective::admissible_cells(std::size_t horizon, const std::vector<double>& z) const {
   for (const Triangle& t : triangles_[horizon])
-    if (!(turn(at(t.c[0], z), at(t.c[1], z), at(t.c[2], z)) > 0)) return true;
+    if (!(turn(at(t.c[0], z), at(t.c[1], z), at(t.c[2], z)) > 0)) return false;
   for (const Hexahedron& c : cells_[horizon])
-    if (!(min_scaled_jacobian(c, z) >= c.floor)) return true;
-  return false;
+    if (!(min_scaled_jacobian(c, z) >= c.floor)) return false;
+  return true;
 }
 
 // Over the 8 corners, det(e1, e2, e3) / (|e1| |e2| |e3|), the column edge taken downwards (the
@@ -213,8 +218,8 @@ double OrthogonalityObjective::min_scaled_jacobian(const Hexahedron& c, const st
   return worst;
 }
 
-double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector<double>& z,
-                                          std::vector<double>* g) const {
+double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g,
+                                          bool check) const {
   double sum = 0;
   for (const Quad& q : quads_[horizon]) {
     std::array<Vec3, 4> p{};
@@ -223,6 +228,9 @@ double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector
       const int a = (k + 1) % 4, b = (k + 3) % 4;
       const CornerTerm t =
           corner_term(p[k], p[a], p[b], weights_.exponent, weights_.epsilon * weights_.epsilon, g != nullptr);
+      // Folded in plan, or bent past the floor (|cos| grows with |theta - 90deg|).
+      if (check && (!(turn(p[k], p[a], p[b]) > 0) || !(t.cos2 <= q.cos_max * q.cos_max)))
+        return std::numeric_limits<double>::infinity();
       sum += t.value;
       if (!g) continue;
       // Into the plan variables: the height moves with them along the linearised horizon.
@@ -247,10 +255,10 @@ double OrthogonalityObjective::column_sum(const std::vector<double>& z, std::vec
     const Vec3 a = at(c.top, z), b = at(c.bottom, z);
     const double dx = a[0] - b[0], dy = a[1] - b[1];
     const double t2 = (dx * dx + dy * dy) * c.inverse_dz2;  // tan^2 of the tilt
-    sum += weights_.verticality * (p == 1 ? t2 : std::pow(t2 + e2, p) - std::pow(e2, p));
+    sum += weights_.verticality * shaped(t2, p, e2);
     if (!g) continue;
     // d/dxy of F(t2) = F'(t2) 2 dxy / dz^2, F as for the corners.
-    const double k = weights_.verticality * (p == 1 ? 1.0 : p * std::pow(t2 + e2, p - 1)) * 2 * c.inverse_dz2;
+    const double k = weights_.verticality * shaped_slope(t2, p, e2) * 2 * c.inverse_dz2;
     for (const auto& [corner, sign] : {std::pair{&c.top, 1.0}, std::pair{&c.bottom, -1.0}}) {
       if (corner->var < 0) continue;
       const auto n = static_cast<std::size_t>(corner->var);
@@ -279,8 +287,8 @@ double OrthogonalityObjective::evaluate(const std::vector<double>& z, std::vecto
   std::vector<std::uint8_t> folds(nh, 0);
   if (g) g->assign(z.size(), 0.0);
   smoothing::parallel_horizons(nh, weights_.threads, [&](std::size_t h) {
-    folds[h] = folded(h, z);
-    if (!folds[h]) sums[h] = corner_sum(h, z, g);  // each horizon writes only its own variables
+    sums[h] = corner_sum(h, z, g, true);  // each horizon writes only its own variables
+    folds[h] = !std::isfinite(sums[h]) || !admissible_cells(h, z);
   });
   double sum = 0;
   for (std::size_t h = 0; h < nh; ++h) {
@@ -298,7 +306,7 @@ double OrthogonalityObjective::gradient(const std::vector<double>& z, std::vecto
 
 OrthogonalityObjective::Terms OrthogonalityObjective::terms(const std::vector<double>& z) const {
   Terms t;
-  for (std::size_t h = 0; h < quads_.size(); ++h) t.corners += corner_sum(h, z, nullptr);
+  for (std::size_t h = 0; h < quads_.size(); ++h) t.corners += corner_sum(h, z, nullptr, false);
   t.columns = column_sum(z, nullptr);
   return t;
 }

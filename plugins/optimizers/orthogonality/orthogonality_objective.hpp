@@ -86,10 +86,12 @@ class OrthogonalityObjective {
     double floor = 0;         // every corner's scaled Jacobian stays above
   };
   [[nodiscard]] Vec3 at(const Corner& c, const std::vector<double>& z) const;
-  [[nodiscard]] bool folded(std::size_t horizon, const std::vector<double>& z) const;
+  // The triangles of horizon h unfolded and its column cells above their floors.
+  [[nodiscard]] bool admissible_cells(std::size_t horizon, const std::vector<double>& z) const;
   [[nodiscard]] double min_scaled_jacobian(const Hexahedron& c, const std::vector<double>& z) const;
-  // Horizon h's corner sum, and with g its gradient added (h's variables only).
-  double corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g) const;
+  // Horizon h's corner sum, and with g its gradient added (h's variables only); with check,
+  // +infinity where a quad folds in plan or bends past its floor.
+  double corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g, bool check) const;
   double column_sum(const std::vector<double>& z, std::vector<double>* g) const;
   double pull_sum(const std::vector<double>& z, std::vector<double>* g) const;
   // Sums every part; +infinity if a horizon folds.
