@@ -187,8 +187,6 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
   return out;
 }
 
-}  // namespace
-
 // A part's facets layer by layer: the facets that name layer L bound layer L's bands alone.
 std::vector<std::vector<std::size_t>> by_layer(const std::vector<BandFacet>& facets,
                                                const std::vector<std::size_t>& part) {
@@ -201,6 +199,8 @@ std::vector<std::vector<std::size_t>> by_layer(const std::vector<BandFacet>& fac
   return out;
 }
 
+}  // namespace
+
 FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings,
                             FillReport& report) {
   FillResult result;
@@ -209,7 +209,7 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   // (smaller surfaces that share their horizon and fault facets, which -Y keeps as given, so the
   // layers conform): TetGen 1.5.0's boundary recovery can assert on a part and succeed on every
   // layer of it. Only a layer that fails too stops the fill.
-  std::vector<std::vector<std::size_t>> parts = components(mesh, facets);
+  const auto parts = components(mesh, facets);
   const ScratchFolder folder;
   std::vector<std::vector<PartOutput>> outputs(parts.size());
   std::vector<std::exception_ptr> errors(parts.size());
@@ -272,17 +272,15 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
       last = std::max(last, region);
     }
     first_region += last;
-    std::vector<std::uint8_t> seen(facets.size(), 0);
     for (std::size_t f = 0; f < part.faces.marker.size(); ++f) {
       const std::int64_t marker = part.faces.marker[f];  // the facet's place in its part, from 1
       if (marker < 1 || static_cast<std::size_t>(marker) > part.facets.size()) continue;
       const std::size_t facet = part.facets[static_cast<std::size_t>(marker - 1)];
       if (written[facet]) continue;
-      seen[facet] = 1;
       for (std::size_t k = 0; k < 3; ++k) result.faces.push_back(mesh_id(part.faces.connectivity[3 * f + k]));
       result.facet.push_back(static_cast<std::int32_t>(facet));
     }
-    for (std::size_t f = 0; f < facets.size(); ++f) written[f] = written[f] || seen[f];
+    for (const std::size_t f : part.facets) written[f] = 1;
     first_new += static_cast<std::int64_t>(part.nodes.points.size() / 3 - given);
   }
   return result;

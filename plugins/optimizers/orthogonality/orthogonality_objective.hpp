@@ -6,18 +6,19 @@
 //        + stiffness * sum over the free nodes of |xy - xy_start|^2 / h^2,
 // F(x) = (x + epsilon^2)^exponent - epsilon^(2 exponent), theta the corner's angle in 3D, tilt
 // the column edge's angle to the vertical (|dxy|/dz, dz frozen at the start), h the mean edge
-// length in plan. F(x) = x by default; exponent 1/2 with epsilon > 0 is a smoothed |.|, which
-// prefers a few bent corners (tilted columns) to many slightly bent ones. Both quality terms are squared sines or
-// tangents of an angle error, so verticality = 1 weighs a degree of tilt like a degree of corner.
+// length in plan. F(x) = x is the sum of squares; exponent 1/2 with epsilon > 0 is a smoothed
+// |cos| and |tan|, which prefers a few bent corners (tilted columns) to many slightly bent ones.
+// Both terms measure an angle error the same way, so verticality = 1 weighs a degree of tilt like
+// a degree of corner.
 // A free node's height follows the plane of the horizon triangle under it (linearise: the
 // optimizer lands the nodes on their horizon between rounds), so the angles are those of the 3D
 // grid that analyzers.quality measures. J is +infinity where a quad, or a triangle of a quad a
 // fault cuts along its diagonal, would fold in plan, where a quad's orthogonality would fall below
-// the worst at the start (the sum may fall by trading one corner for many, the worst quad may not
-// get worse), or a column cell between two whole quads (the hexahedra assemblers.columns builds)
-// would have a scaled Jacobian below kCellFloor, or below its own if it started lower. (A floor
-// the descent's direction pushes against stops it; the worst quad is fixed on a faulted model,
-// the worst cell need not be, so cells get the bound the issue sets instead.)
+// the worst at the start (the sum may fall by trading one corner for many; the worst quad may not
+// get worse), or where a column cell between two whole quads (the hexahedra assemblers.columns
+// builds) would have a scaled Jacobian below kCellFloor, or below its own if it started lower.
+// (A floor the descent pushes against stops it: the optimizer holds the quads near the worst, and
+// cells get the issue's bound rather than the worst cell's.)
 //
 // The gradient is the closed form of the corner and column terms (tests check it against
 // forward-mode AD, basinmesh/optim/dual.hpp, and finite differences): it runs at every step.

@@ -165,6 +165,7 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   descent.max_iterations = settings.max_iterations;
   double rho = objective.step_scale();
   for (int round = 0; round < settings.rounds; ++round) {
+    const std::vector<double> start = z;
     const optim::DescentResult d = optim::steepest_descent(objective, z, rho, descent);
     report.iterations += static_cast<std::size_t>(d.iterations);
     report.halvings += static_cast<std::size_t>(d.halvings);
@@ -177,6 +178,7 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
     const double value = landed.value(exact);
     if (!(value < current)) {  // folded, or worse once on the horizons: undo the round
       out = previous;
+      z = start;
       ++report.undone;
       break;
     }
