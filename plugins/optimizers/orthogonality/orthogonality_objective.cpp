@@ -192,11 +192,13 @@ bool OrthogonalityObjective::admissible_cells(std::size_t horizon, const std::ve
   return true;
 }
 
-// Over the 8 corners, det(e1, e2, e3) / (|e1| |e2| |e3|), the column edge taken downwards (the
-// hexahedron's own orientation); z empty: at the start.
 double OrthogonalityObjective::min_scaled_jacobian(const Hexahedron& c, const std::vector<double>& z) const {
   std::array<Vec3, 8> p{};
   for (int k = 0; k < 8; ++k) p[k] = z.empty() ? c.c[k].fixed : at(c.c[k], z);
+  return column_cell_quality(p);
+}
+
+double column_cell_quality(const std::array<Vec3, 8>& p) {
   double worst = 1;
   for (int k = 0; k < 8; ++k) {
     // The corner's three edges: along its quad (counter-clockwise, then back) and along its column.

@@ -31,6 +31,10 @@
 
 namespace basinmesh::optimization {
 
+// The worst corner's scaled Jacobian of a column cell: corners 0-3 the upper quad counter-clockwise
+// seen from above, 4-7 the lower one (det(e1, e2, e3) / |e1| |e2| |e3|, the column edge downwards).
+double column_cell_quality(const std::array<Vec3, 8>& p);
+
 struct ObjectiveWeights {
   double exponent = 1;     // of F
   double epsilon = 0;      // of F: with exponent 1/2, |x| above epsilon, quadratic below

@@ -13,9 +13,11 @@
 namespace basinmesh::optimization {
 namespace {
 
-// Quads whose orthogonality is within this share of the way from the stack's worst to 1 keep
-// their corners where they are.
+// Quads whose orthogonality is within this share of the way from the stack's worst to 1, and
+// column cells whose scaled Jacobian is within kHeldCell of the objective's floor, keep their
+// corners where they are.
 constexpr double kHeldMargin = 0.1;
+constexpr double kHeldCell = 0.05;
 
 bool next_to_fault(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
   for (std::uint32_t jj = j ? j - 1 : 0; jj <= std::min(j + 1, grids.nj - 1); ++jj)
@@ -74,6 +76,28 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
         if (q < held) hold[v] = 1;
       }
     }
+  // Column cells above and below, as the objective sees them (whole quads of single-copy nodes).
+  for (const std::size_t upper : {h - 1, h}) {
+    if (upper >= grids.horizons.size() || upper + 1 >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
+    const HorizonGrid& top = grids.horizons[upper];
+    const HorizonGrid& bottom = grids.horizons[upper + 1];
+    for (std::uint32_t j = 0; j + 1 < nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+        std::array<Vec3, 8> p{};
+        bool whole = true;
+        for (std::uint32_t c = 0; c < 8 && whole; ++c) {
+          const HorizonGrid& at = c < 4 ? top : bottom;
+          const std::uint32_t ci = i + (c % 4 == 1 || c % 4 == 2), cj = j + (c % 4 >= 2);
+          whole = node_copy_count(grids, at, ci, cj) == 1 && at.edge_fault[grids.node(i, j)][kDiagonal] < 0 &&
+                  at.edge_fault[grids.node(i, j)][kAntiDiagonal] < 0;
+          p[c] = at.xyz[grids.node(ci, cj)];
+        }
+        if (!whole) continue;
+        const double q = column_cell_quality(p);
+        if (q > 0 && q < OrthogonalityObjective::kCellFloor + kHeldCell)
+          for (std::uint32_t c = 0; c < 4; ++c) hold[grids.node(i + (c == 1 || c == 2), j + (c >= 2))] = 1;
+      }
+  }
   if (s.verticality > 0)
     for (const std::size_t other : {h - 1, h + 1}) {
       if (other >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
