@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace basinmesh {
@@ -109,6 +110,17 @@ double cell_volume(CellType type, std::span<const Vec3> p) {
     }
   }
   throw std::invalid_argument("cell_volume: unknown cell type");
+}
+
+double quad_orthogonality(const std::array<Vec3, 4>& p) {
+  double q = 1;
+  for (int k = 0; k < 4; ++k) {
+    const Vec3 u = minus(p[(k + 1) % 4], p[k]), v = minus(p[(k + 3) % 4], p[k]);
+    const Vec3 c{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double theta = std::atan2(std::hypot(c[0], c[1], c[2]), u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
+    q = std::min(q, 1.0 - std::abs(theta - std::numbers::pi / 2) / (std::numbers::pi / 2));
+  }
+  return q;
 }
 
 }  // namespace basinmesh

@@ -128,4 +128,13 @@ bool fault_walls_move(const GridStack& grids) {
   return false;
 }
 
+std::array<Vec3, 4> quad_corners(const GridStack& grids, const HorizonGrid& grid, std::uint32_t i, std::uint32_t j) {
+  const std::array<std::pair<std::uint32_t, std::uint32_t>, 4> at{{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+  std::array<Vec3, 4> p{};
+  for (int k = 0; k < 4; ++k)
+    p[k] =
+        copy_xyz(grid, grids.node(at[k].first, at[k].second), node_copy(grids, grid, at[k].first, at[k].second, 2 * k));
+  return p;
+}
+
 }  // namespace basinmesh

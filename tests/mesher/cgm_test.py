@@ -60,10 +60,10 @@ class Mesher(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def run_text(self, text, *args):
+    def run_text(self, text, *args, env=None):
         wf = self.tmp / "wf.yaml"
         wf.write_text(text)
-        return subprocess.run([BIN, "run", str(wf), *args], capture_output=True, text=True, timeout=600)
+        return subprocess.run([BIN, "run", str(wf), *args], capture_output=True, text=True, timeout=600, env=env)
 
     def check(self, vtu, volume, rtol):
         """The checker's verdict (validity, conformity, volume); returns its statistics."""
@@ -342,10 +342,15 @@ class FaultBands(unittest.TestCase):
             outside = np.flatnonzero((centres[:, 2] < lo - 1e-6) | (centres[:, 2] > hi + 1e-6))
             self.assertEqual(len(outside), 0, f"{block.type} cells outside their layer: {centres[outside[:3]]}")
 
-    def run_in_bands(self, out, faults, *args, cells=(50, 30)):
-        return self.run_text(synthetic(out, faults, (250, 300, 200, 350), fold=0, cells=cells).replace(
+    @staticmethod
+    def in_bands(out, faults, cells=(50, 30)):
+        """The synthetic workflow (4 flat layers) with placement per_horizon."""
+        return synthetic(out, faults, (250, 300, 200, 350), fold=0, cells=cells).replace(
             "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
-            "params: { placement: per_horizon }"), *args)
+            "params: { placement: per_horizon }")
+
+    def run_in_bands(self, out, faults, *args, cells=(50, 30), env=None):
+        return self.run_text(self.in_bands(out, faults, cells), *args, env=env)
 
     def mesh_in_bands(self, faults, volume, rtol):
         """sources.synthetic (4 layers, flat) meshed with placement per_horizon; the checker's statistics."""
@@ -409,9 +414,7 @@ class FaultBands(unittest.TestCase):
         """optimizers.orthogonality (seed 001's steepest descent with the Armijo rule) between map and
         assemble: the columns' tilt falls, the corners' does not rise, the mesh stays valid and
         conforming with the model's volume, and the same bytes come out at 1 and 2 threads."""
-        text = synthetic("OUT", [(5000, 3000, 20, 60, 120)], (250, 300, 200, 350), fold=0).replace(
-            "matchers.nearest,    in: { grids: grid.grids }", "matchers.nearest,    in: { grids: grid.grids }, "
-            "params: { placement: per_horizon }").replace(
+        text = self.in_bands("OUT", [(5000, 3000, 20, 60, 120)]).replace(
             "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
             "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }\n"
             "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }")
@@ -472,13 +475,9 @@ class FaultBands(unittest.TestCase):
 
     def test_bands_fail_clearly_when_a_layer_fails_too(self):
         out = self.tmp / "mesh.vtu"
-        env = dict(os.environ, BASINMESH_TEST_TETGEN_FAILS="always")
-        wf = self.tmp / "wf.yaml"
-        wf.write_text(synthetic(out, [(5000, 3000, 0, 60, 120)], (250, 300, 200, 350), fold=0).replace(
-            "matchers.nearest,    in: { grids: grid.grids }",
-            "matchers.nearest,    in: { grids: grid.grids }, params: { placement: per_horizon }"))
-        r = subprocess.run([BIN, "run", str(wf), "--set", f"assemble.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}"],
-                           capture_output=True, text=True, env=env, timeout=600)
+        r = self.run_in_bands(out, [(5000, 3000, 0, 60, 120)], "--set",
+                              f"assemble.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}",
+                              env=dict(os.environ, BASINMESH_TEST_TETGEN_FAILS="always"))
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("tetgen failed on the fault bands: tetgen: tetgen.cxx:19394: int "
                       "tetgenmesh::addsteiner4recoversegment(tetgenmesh::face*, int): Assertion `0' failed.", r.stderr)

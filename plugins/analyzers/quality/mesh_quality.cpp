@@ -54,12 +54,6 @@ double angle_deviation(const Vec2& o, const Vec2& a, const Vec2& b) {
   return std::abs(theta * kDegree - 90.0);
 }
 
-double corner_angle(const Vec3& o, const Vec3& a, const Vec3& b) {
-  const Vec3 u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, v{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
-  const Vec3 c{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return std::atan2(std::hypot(c[0], c[1], c[2]), u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
-}
-
 }  // namespace
 
 void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& per_cell) {
@@ -159,21 +153,12 @@ void measure_grids(const GridStack& grids, QualityReport& report) {
       for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
         const auto& walls = g.edge_fault[grids.node(i, j)];
         if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;  // two triangles, not a quad
-        // The quad's corners on its own side of any fault: sectors 0, 2, 4, 6.
-        const std::array<std::pair<std::uint32_t, std::uint32_t>, 4> at{
-            {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
-        std::array<Vec3, 4> p{};
+        const std::array<Vec3, 4> p = quad_corners(grids, g, i, j);
+        double worst = 0;
         for (int k = 0; k < 4; ++k)
-          p[k] =
-              copy_xyz(g, grids.node(at[k].first, at[k].second), node_copy(grids, g, at[k].first, at[k].second, 2 * k));
-        double q = 1, worst = 0;
-        for (int k = 0; k < 4; ++k) {
-          const double theta = corner_angle(p[k], p[(k + 1) % 4], p[(k + 3) % 4]);
-          q = std::min(q, 1.0 - std::abs(theta - std::numbers::pi / 2) / (std::numbers::pi / 2));
           worst = std::max(worst, angle_deviation({p[k][0], p[k][1]}, {p[(k + 1) % 4][0], p[(k + 1) % 4][1]},
                                                   {p[(k + 3) % 4][0], p[(k + 3) % 4][1]}));
-        }
-        orthogonality.push_back(q);
+        orthogonality.push_back(quad_orthogonality(p));
         deviation.push_back(worst);
       }
   }

@@ -2,6 +2,8 @@
 
 #include "parallel_horizons.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -123,30 +125,25 @@ OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
   // no column cell's scaled Jacobian below kCellFloor or its own start; the start's rounding kept in.
   for (auto& quads : quads_)
     for (Quad& q : quads) q.cos_max = worst_cos + 1e-12;
-  // Column cells between two whole quads of single-copy nodes, with a free corner.
-  for (std::size_t h = 0; h + 1 < nh; ++h) {
-    const HorizonGrid& top = grids.horizons[h];
-    const HorizonGrid& bottom = grids.horizons[h + 1];
+  // Column cells with a free corner.
+  for (std::size_t h = 0; h + 1 < nh; ++h)
     for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
       for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+        const auto corners = column_cell(grids, h, i, j);
+        if (!corners) continue;
         Hexahedron cell;
-        bool whole = true, moves = false;
-        for (int k = 0; k < 8 && whole; ++k) {
+        bool moves = false;
+        for (int k = 0; k < 8; ++k) {
           const CornerAt& c = kWhole[k % 4];
-          const HorizonGrid& g = k < 4 ? top : bottom;
-          const std::size_t v = grids.node(i + c.di, j + c.dj);
-          whole = node_copy_count(grids, g, i + c.di, j + c.dj) == 1 && g.edge_fault[grids.node(i, j)][kDiagonal] < 0 &&
-                  g.edge_fault[grids.node(i, j)][kAntiDiagonal] < 0;
-          cell.c[k] = Corner{var[k < 4 ? h : h + 1][v], g.xyz[v]};
+          cell.c[k] = Corner{var[k < 4 ? h + 1 : h][grids.node(i + c.di, j + c.dj)], (*corners)[k]};
           moves = moves || cell.c[k].var >= 0;
         }
-        if (!whole || !moves) continue;
-        const double start = min_scaled_jacobian(cell, {});
+        if (!moves) continue;
+        const double start = scaled_jacobian(CellType::hexahedron, *corners);
         if (!(start > 0)) continue;  // not a hexahedron the assembler builds (it cuts or collapses it)
         cell.floor = std::min(kCellFloor, start - 1e-12);
         cells_[h].push_back(cell);
       }
-  }
   // Column edges with a free end; nodes with several copies (on a fault) have no single column.
   for (std::size_t h = 0; weights.verticality > 0 && h + 1 < nh; ++h) {
     const HorizonGrid& top = grids.horizons[h];
@@ -194,30 +191,22 @@ bool OrthogonalityObjective::admissible_cells(std::size_t horizon, const std::ve
 
 double OrthogonalityObjective::min_scaled_jacobian(const Hexahedron& c, const std::vector<double>& z) const {
   std::array<Vec3, 8> p{};
-  for (int k = 0; k < 8; ++k) p[k] = z.empty() ? c.c[k].fixed : at(c.c[k], z);
-  return column_cell_quality(p);
+  for (int k = 0; k < 8; ++k) p[k] = at(c.c[k], z);
+  return scaled_jacobian(CellType::hexahedron, p);
 }
 
-double column_cell_quality(const std::array<Vec3, 8>& p) {
-  double worst = 1;
+std::optional<std::array<Vec3, 8>> column_cell(const GridStack& grids, std::size_t upper, std::uint32_t i,
+                                               std::uint32_t j) {
+  std::array<Vec3, 8> p{};
   for (int k = 0; k < 8; ++k) {
-    // The corner's three edges: along its quad (counter-clockwise, then back) and along its column.
-    const int base = k < 4 ? 0 : 4;
-    const Vec3& o = p[k];
-    const Vec3& a = p[base + (k + 1) % 4];
-    const Vec3& b = p[base + (k + 3) % 4];
-    const Vec3& up = p[(k + 4) % 8];
-    const Vec3 e1{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, e2{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
-    const Vec3 e3{up[0] - o[0], up[1] - o[1], up[2] - o[2]};
-    const double det = e1[0] * (e2[1] * e3[2] - e2[2] * e3[1]) - e1[1] * (e2[0] * e3[2] - e2[2] * e3[0]) +
-                       e1[2] * (e2[0] * e3[1] - e2[1] * e3[0]);
-    // e1 x e2 points up; the column edge goes down from the upper quad, up from the lower one.
-    const double norms =
-        std::sqrt((e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]) * (e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]) *
-                  (e3[0] * e3[0] + e3[1] * e3[1] + e3[2] * e3[2]));
-    worst = std::min(worst, (k < 4 ? -det : det) / norms);
+    const CornerAt& c = kWhole[k % 4];
+    const HorizonGrid& g = grids.horizons[k < 4 ? upper + 1 : upper];
+    const auto& walls = g.edge_fault[grids.node(i, j)];
+    if (node_copy_count(grids, g, i + c.di, j + c.dj) != 1 || walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0)
+      return std::nullopt;
+    p[k] = g.xyz[grids.node(i + c.di, j + c.dj)];
   }
-  return worst;
+  return p;
 }
 
 double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g,

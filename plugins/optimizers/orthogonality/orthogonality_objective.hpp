@@ -27,13 +27,17 @@
 #include <basinmesh/data/grid_stack.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace basinmesh::optimization {
 
-// The worst corner's scaled Jacobian of a column cell: corners 0-3 the upper quad counter-clockwise
-// seen from above, 4-7 the lower one (det(e1, e2, e3) / |e1| |e2| |e3|, the column edge downwards).
-double column_cell_quality(const std::array<Vec3, 8>& p);
+// The column cell between quad (i,j) of horizon `upper` and the same quad below, in VTK
+// hexahedron order (the lower quad, then the upper one, both counter-clockwise seen from above),
+// when it is the hexahedron assemblers.columns builds there: both quads whole, every corner one
+// copy. Its quality is scaled_jacobian(CellType::hexahedron, ...).
+std::optional<std::array<Vec3, 8>> column_cell(const GridStack& grids, std::size_t upper, std::uint32_t i,
+                                               std::uint32_t j);
 
 struct ObjectiveWeights {
   double exponent = 1;     // of F
@@ -87,8 +91,8 @@ class OrthogonalityObjective {
     double inverse_dz2;  // 1 / dz^2, dz frozen at the start
   };
   struct Hexahedron {
-    std::array<Corner, 8> c;  // the upper quad counter-clockwise seen from above, then the lower one
-    double floor = 0;         // every corner's scaled Jacobian stays above
+    std::array<Corner, 8> c;  // VTK order: column_cell's
+    double floor = 0;         // its scaled Jacobian stays above
   };
   [[nodiscard]] Vec3 at(const Corner& c, const std::vector<double>& z) const;
   // The triangles of horizon h unfolded and its column cells above their floors.

@@ -4,6 +4,7 @@
 #include "orthogonality_objective.hpp"
 #include "parallel_horizons.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
 #include <basinmesh/optim/steepest_descent.hpp>
 
 #include <algorithm>
@@ -19,38 +20,19 @@ namespace {
 constexpr double kHeldMargin = 0.1;
 constexpr double kHeldCell = 0.05;
 
-bool next_to_fault(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
-  for (std::uint32_t jj = j ? j - 1 : 0; jj <= std::min(j + 1, grids.nj - 1); ++jj)
-    for (std::uint32_t ii = i ? i - 1 : 0; ii <= std::min(i + 1, grids.ni - 1); ++ii)
-      if (g.flags[grids.node(ii, jj)] & kFaultPath) return true;
-  return false;
-}
-
-double corner_angle(const Vec3& o, const Vec3& a, const Vec3& b) {
-  const Vec3 u{a[0] - o[0], a[1] - o[1], a[2] - o[2]}, w{b[0] - o[0], b[1] - o[1], b[2] - o[2]};
-  const double c = (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) /
-                   std::sqrt((u[0] * u[0] + u[1] * u[1] + u[2] * u[2]) * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
-  return std::acos(std::clamp(c, -1.0, 1.0));
-}
-
 double tilt_degrees(const Vec3& a, const Vec3& b) {
   return std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
 }
 
-// Every whole quad's orthogonality (analyzers.quality's: worst corner, 1 - |theta - 90deg| / 90deg),
+// Every whole quad's orthogonality (kernel quad_orthogonality, as analyzers.quality reports it),
 // indexed like its node (i,j); 2 for a quad a fault cuts along its diagonal and the last row and column.
 std::vector<double> quad_orthogonality(const GridStack& grids, const HorizonGrid& g) {
   std::vector<double> quality(grids.nodes_per_horizon(), 2.0);
   for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
     for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
       const auto& walls = g.edge_fault[grids.node(i, j)];
-      if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;
-      const std::array<Vec3, 4> p = smoothing::quad_corners(grids, g, i, j);
-      double q = 1;
-      for (int k = 0; k < 4; ++k)
-        q = std::min(q, 1 - std::abs(corner_angle(p[k], p[(k + 1) % 4], p[(k + 3) % 4]) - std::numbers::pi / 2) /
-                                (std::numbers::pi / 2));
-      quality[grids.node(i, j)] = q;
+      if (walls[kDiagonal] < 0 && walls[kAntiDiagonal] < 0)
+        quality[grids.node(i, j)] = basinmesh::quad_orthogonality(quad_corners(grids, g, i, j));
     }
   return quality;
 }
@@ -76,24 +58,14 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
         if (q < held) hold[v] = 1;
       }
     }
-  // Column cells above and below, as the objective sees them (whole quads of single-copy nodes).
+  // Column cells above and below, as the objective sees them.
   for (const std::size_t upper : {h - 1, h}) {
-    if (upper >= grids.horizons.size() || upper + 1 >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
-    const HorizonGrid& top = grids.horizons[upper];
-    const HorizonGrid& bottom = grids.horizons[upper + 1];
+    if (upper + 1 >= grids.horizons.size() || upper >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
     for (std::uint32_t j = 0; j + 1 < nj; ++j)
       for (std::uint32_t i = 0; i + 1 < ni; ++i) {
-        std::array<Vec3, 8> p{};
-        bool whole = true;
-        for (std::uint32_t c = 0; c < 8 && whole; ++c) {
-          const HorizonGrid& at = c < 4 ? top : bottom;
-          const std::uint32_t ci = i + (c % 4 == 1 || c % 4 == 2), cj = j + (c % 4 >= 2);
-          whole = node_copy_count(grids, at, ci, cj) == 1 && at.edge_fault[grids.node(i, j)][kDiagonal] < 0 &&
-                  at.edge_fault[grids.node(i, j)][kAntiDiagonal] < 0;
-          p[c] = at.xyz[grids.node(ci, cj)];
-        }
-        if (!whole) continue;
-        const double q = column_cell_quality(p);
+        const auto cell = column_cell(grids, upper, i, j);
+        if (!cell) continue;
+        const double q = scaled_jacobian(CellType::hexahedron, *cell);
         if (q > 0 && q < OrthogonalityObjective::kCellFloor + kHeldCell)
           for (std::uint32_t c = 0; c < 4; ++c) hold[grids.node(i + (c == 1 || c == 2), j + (c >= 2))] = 1;
       }
@@ -120,7 +92,7 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
     for (std::uint32_t i = 0; i < ni; ++i) {
       const std::size_t v = grids.node(i, j);
       free[v] = rings[v] >= 0 && !hold[v] && !(g.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) &&
-                (s.free_fault_neighbours || !next_to_fault(grids, g, i, j));
+                (s.free_fault_neighbours || !smoothing::next_to_fault_path(grids, g, i, j));
     }
   return free;
 }
@@ -153,7 +125,11 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   // objective linearised there; returns the landings refused. At the start (move false) the nodes
   // stay exactly where they are and only the slopes under them are found.
   std::vector<Vec2> slope(nodes.size());
-  auto land = [&](const std::vector<double>& z, OrthogonalityObjective& o, bool move) {
+  auto linearise = [&] {
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      objective.linearise(k, out.horizons[nodes[k].horizon].xyz[nodes[k].node], slope[k]);
+  };
+  auto land = [&](const std::vector<double>& z, bool move) {
     std::vector<std::size_t> kept(nh, 0);
     smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
       if (first[h] == first[h + 1]) return;
@@ -172,13 +148,12 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
         slope[k] = landing ? landing->slope : Vec2{0, 0};
       }
     });
-    for (std::size_t k = 0; k < nodes.size(); ++k)
-      o.linearise(k, out.horizons[nodes[k].horizon].xyz[nodes[k].node], slope[k]);
+    linearise();
     std::size_t sum = 0;
     for (const std::size_t n : kept) sum += n;
     return sum;
   };
-  land(objective.variables(), objective, false);
+  land(objective.variables(), false);
   std::vector<double> z = objective.variables();
   double current = objective.value(z);
   const auto before = objective.terms(z);
@@ -188,6 +163,9 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   optim::DescentSettings descent;
   descent.max_iterations = settings.max_iterations;
   double rho = objective.step_scale();
+  // The free nodes' state before a round, to undo it: positions, reference positions, slopes.
+  std::vector<Vec3> xyz_before(nodes.size());
+  std::vector<Vec2> uv_before(nodes.size()), slope_before;
   for (int round = 0; round < settings.rounds; ++round) {
     const std::vector<double> start = z;
     const optim::DescentResult d = optim::steepest_descent(objective, z, rho, descent);
@@ -195,20 +173,29 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
     report.halvings += static_cast<std::size_t>(d.halvings);
     if (d.iterations == 0) break;
     rho = d.step;
-    const GridStack previous = out;
-    OrthogonalityObjective landed = objective;
-    const std::size_t kept = land(z, landed, true);
-    const std::vector<double> exact = landed.variables();
-    const double value = landed.value(exact);
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const HorizonGrid& g = out.horizons[nodes[k].horizon];
+      xyz_before[k] = g.xyz[nodes[k].node];
+      uv_before[k] = g.uv[nodes[k].node];
+    }
+    slope_before = slope;
+    const std::size_t kept = land(z, true);
+    const std::vector<double> exact = objective.variables();
+    const double value = objective.value(exact);
     if (!(value < current)) {  // folded, or worse once on the horizons: undo the round
-      out = previous;
+      for (std::size_t k = 0; k < nodes.size(); ++k) {
+        HorizonGrid& g = out.horizons[nodes[k].horizon];
+        g.xyz[nodes[k].node] = xyz_before[k];
+        g.uv[nodes[k].node] = uv_before[k];
+      }
+      slope = slope_before;
+      linearise();
       z = start;
       ++report.undone;
       break;
     }
     report.kept += kept;
     current = value;
-    objective = std::move(landed);
     z = exact;
   }
   const auto after = objective.terms(z);

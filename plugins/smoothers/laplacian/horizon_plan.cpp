@@ -45,12 +45,11 @@ double turn(const Vec3& o, const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-std::array<Vec3, 4> quad_corners(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
-  const std::array<std::pair<std::uint32_t, std::uint32_t>, 4> at{{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
-  std::array<Vec3, 4> p{};
-  for (int k = 0; k < 4; ++k)
-    p[k] = copy_xyz(g, grids.node(at[k].first, at[k].second), node_copy(grids, g, at[k].first, at[k].second, 2 * k));
-  return p;
+bool next_to_fault_path(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
+  for (std::uint32_t jj = j ? j - 1 : 0; jj <= std::min(j + 1, grids.nj - 1); ++jj)
+    for (std::uint32_t ii = i ? i - 1 : 0; ii <= std::min(i + 1, grids.ni - 1); ++ii)
+      if (g.flags[grids.node(ii, jj)] & kFaultPath) return true;
+  return false;
 }
 
 bool unfolded_in_plan(const GridStack& grids, const HorizonGrid& g) {

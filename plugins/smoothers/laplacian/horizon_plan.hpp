@@ -29,9 +29,9 @@ class HorizonPlan {
   std::unique_ptr<mapping::TriangleLocator> locator_;
 };
 
-// The corners of quad (i,j), counter-clockwise from (i,j), each the copy on the quad's side of any
-// fault (sectors 0, 2, 4, 6).
-std::array<Vec3, 4> quad_corners(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j);
+// Whether node (i,j) is on a fault path or one of its 8 neighbours is: the nodes the cut cells
+// hang on, which the smoother and the optimizer leave alone unless asked.
+bool next_to_fault_path(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j);
 
 // Every whole quad of the grid (not cut along a diagonal by a fault) convex in plan.
 bool unfolded_in_plan(const GridStack& grids, const HorizonGrid& g);

@@ -1,5 +1,7 @@
 #include "horizon_system.hpp"
 
+#include "horizon_plan.hpp"
+
 #include <cmath>
 
 namespace basinmesh::smoothing {
@@ -53,9 +55,11 @@ class SystemBuilder {
       for (std::uint32_t i = 0; i < grids_.ni; ++i) {
         const std::size_t v = grids_.node(i, j), at = s.stencil.at(i, j);
         s.start[at] = s.rhs[at] = {g_.xyz[v][0], g_.xyz[v][1]};
-        // A node with no weight at all has nothing to move towards: it stays.
+        // A node with no weight at all has nothing to move towards: it stays. Nodes beside a fault
+        // path stay unless asked: the cells on a fault pillar are cut into pieces whose shape the
+        // assembler checks, and moving their inner corners could fold them.
         s.stencil.free[at] = !(g_.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) &&
-                             (settings_.free_fault_neighbours || !next_to_fault(i, j)) &&
+                             (settings_.free_fault_neighbours || !next_to_fault_path(grids_, g_, i, j)) &&
                              w[v] != std::array<double, 8>{};
       }
     // Free rows: the weighted mean of the neighbours.
@@ -86,19 +90,6 @@ class SystemBuilder {
   }
 
  private:
-  // Nodes beside a fault path stay unless asked: the cells on a fault pillar are cut into pieces
-  // whose shape the assembler checks, and moving their inner corners could fold them.
-  [[nodiscard]] bool next_to_fault(std::uint32_t i, std::uint32_t j) const {
-    for (int dj = -1; dj <= 1; ++dj)
-      for (int di = -1; di <= 1; ++di) {
-        const int ii = static_cast<int>(i) + di, jj = static_cast<int>(j) + dj;
-        if (ii < 0 || jj < 0 || ii >= static_cast<int>(grids_.ni) || jj >= static_cast<int>(grids_.nj)) continue;
-        if (g_.flags[grids_.node(static_cast<std::uint32_t>(ii), static_cast<std::uint32_t>(jj))] & kFaultPath)
-          return true;
-      }
-    return false;
-  }
-
   // Directed weights to the 8 neighbours of every node.
   std::vector<std::array<double, 8>> weights(std::size_t& negative) const {
     const std::size_t n = grids_.nodes_per_horizon();

@@ -11,6 +11,7 @@
 // cell scores 1); this is the sign-exact, comparable-across-runs form.
 #include <basinmesh/data/volume_mesh.hpp>
 
+#include <array>
 #include <span>
 
 namespace basinmesh {
@@ -20,5 +21,9 @@ BASINMESH_API double scaled_jacobian(CellType type, std::span<const Vec3> corner
 // Volume of the cell with bilinear quad faces (the trilinear hexahedron, the
 // bilinear-sided wedge), exact by Gauss quadrature of det J.
 BASINMESH_API double cell_volume(CellType type, std::span<const Vec3> corners);
+
+// Orthogonality of a quad (DESIGN.md §4, seed 000 §2.1): min over its corners of
+// 1 - |theta - 90deg| / 90deg, theta the 3D angle at the corner; 1 for a rectangle.
+BASINMESH_API double quad_orthogonality(const std::array<Vec3, 4>& corners);
 
 }  // namespace basinmesh

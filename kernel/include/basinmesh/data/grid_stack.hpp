@@ -77,5 +77,9 @@ BASINMESH_API const Vec3& copy_xyz(const HorizonGrid& grid, std::size_t node, st
 BASINMESH_API bool fault_walls_move(const GridStack& grids);
 // The fault block of a copy.
 BASINMESH_API std::int32_t copy_block(const HorizonGrid& grid, std::size_t node, std::uint8_t copy);
+// The corners of quad (i,j), counter-clockwise from (i,j), each the copy on the quad's side of any
+// fault (sectors 0, 2, 4, 6).
+BASINMESH_API std::array<Vec3, 4> quad_corners(const GridStack& grids, const HorizonGrid& grid, std::uint32_t i,
+                                               std::uint32_t j);
 
 }  // namespace basinmesh

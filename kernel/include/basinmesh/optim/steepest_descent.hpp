@@ -26,12 +26,10 @@ struct DescentSettings {
 };
 
 struct DescentResult {
-  int iterations = 0;   // accepted steps
-  int evaluations = 0;  // of J alone (the trial points)
-  int halvings = 0;     // over all steps
+  int iterations = 0;  // accepted steps
+  int halvings = 0;    // over all steps
   double initial = 0, final = 0;
-  double step = 0;       // where the next step would start, a good start for the next call
-  bool stalled = false;  // no step length lowered J (a stationary point, up to rounding)
+  double step = 0;  // where the next step would start, a good start for the next call
 };
 
 template <class Objective>
@@ -50,7 +48,6 @@ DescentResult steepest_descent(Objective& objective, std::vector<double>& z, dou
     for (int h = 0; h <= settings.max_halvings; ++h, rho *= 0.5) {
       for (std::size_t k = 0; k < z.size(); ++k) trial[k] = z[k] - rho * g[k];
       const double jt = objective.value(trial);
-      ++result.evaluations;
       if (jt - j < -settings.alpha * rho * gg) {
         accepted = true;
         result.halvings += h;
@@ -58,10 +55,7 @@ DescentResult steepest_descent(Objective& objective, std::vector<double>& z, dou
         break;
       }
     }
-    if (!accepted) {
-      result.stalled = true;
-      break;
-    }
+    if (!accepted) break;  // no step length lowers J: a stationary point, up to rounding
     z.swap(trial);
     const double previous = j;
     j = objective.gradient(z, g);
