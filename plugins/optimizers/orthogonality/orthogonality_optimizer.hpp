@@ -1,9 +1,10 @@
 #pragma once
 // optimizers.orthogonality: the free nodes of every horizon moved in plan to lower the objective
-// of orthogonality_objective.hpp (squared corner cosines and squared column tilts in 3D, and a
-// pull back to the start) by steepest descent with the Armijo rule (seed 001). The free nodes are
-// the interior ones within `reach` rings of a quad or column that is off: a quad whose
-// orthogonality is below `threshold`, a column edge tilted more than `tilt_threshold`. Between
+// of orthogonality_objective.hpp (a smoothed |cos| of the corners and |tan| of the column tilts
+// in 3D, and a pull back to the start) by steepest descent with the Armijo rule (seed 001). The
+// free nodes are the interior ones within `reach` rings of a quad or column that is off: a quad
+// whose orthogonality is below `threshold`, a column edge tilted more than `tilt_threshold`; the
+// corners of the quads and column cells near the objective's floors are held. Between
 // rounds the nodes land on their own horizon inside their own fault block (HorizonPlan) and the
 // heights are linearised again; a round whose landed stack is not better than the one before it,
 // or is folded in plan, is undone. The stack that comes out is never worse than the one that
@@ -37,7 +38,7 @@ struct OrthogonalityReport {
   std::size_t kept = 0;                          // landings refused (off the node's block): the node stayed
   std::size_t undone = 0;                        // rounds undone
   double corners_before = 0, corners_after = 0;  // sum of the corner terms the free nodes touch
-  double columns_before = 0, columns_after = 0;  // sum of tan^2(tilt) over their column edges
+  double columns_before = 0, columns_after = 0;  // sum of the column terms over their column edges
 };
 
 GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,
