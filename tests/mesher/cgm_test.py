@@ -435,8 +435,10 @@ class FaultBands(unittest.TestCase):
 
     def test_bands_orthogonality_optimizer_on_model_a2(self):
         """workflows/cgm-per-horizon.yaml on modelA2 against the same run without its optimizer: the
-        grid's orthogonality (P5, mean) and the columns' tilt (mean, P95) better, the worst quad no
-        worse, no cell inverted, the box volume (issue 5's must-show, per horizon)."""
+        grid's orthogonality (worst quad, P5, mean) and the columns' tilt (mean, P95) better, no cell
+        inverted, the box volume (issue 5's must-show, per horizon). Without the optimizer the worst
+        quad is above 0.5: the matcher no longer moves the far end of a grid edge onto a crossing
+        its nearer end, just matched, already stands on (that made a quad a triangle: 0.37)."""
         model = self.ringmesh("modelA2")
         text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text() + (
             "  report:        { type: writers.quality, in: { report: quality.report }, params: { path: report.json } }\n")
@@ -454,7 +456,8 @@ class FaultBands(unittest.TestCase):
         plain, optimised = metrics[True], metrics[False]
         self.assertGreater(optimised["orthogonality"]["p5"], plain["orthogonality"]["p5"])
         self.assertGreater(optimised["orthogonality"]["mean"], plain["orthogonality"]["mean"])
-        self.assertGreaterEqual(optimised["orthogonality"]["min"], plain["orthogonality"]["min"])
+        self.assertGreater(plain["orthogonality"]["min"], 0.5)
+        self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"] + 0.02)
         self.assertLess(optimised["column_tilt"]["mean"], 0.8 * plain["column_tilt"]["mean"])
         self.assertLess(optimised["column_tilt"]["p95"], 0.85 * plain["column_tilt"]["p95"])
         self.assertLess(optimised["column_tilt"]["p95"], 10)

@@ -87,9 +87,9 @@ class HorizonMatcher {
       const bool a_first = dist(g_.uv[c.a], c.point) <= dist(g_.uv[c.b], c.point);
       const std::size_t first = a_first ? c.a : c.b;
       const std::size_t second = a_first ? c.b : c.a;
-      if (!chain.empty() && (chain.back() == first || chain.back() == second) &&
-          dist(g_.uv[chain.back()], c.point) < 1e-12)
-        continue;  // the crossing is the node already there
+      if (!chain.empty() && chain.back() == first)
+        continue;  // the node the path just moved is the nearer end: the crossing is matched by it. Moving
+                   // the other end instead would put two chain nodes a few metres apart: a collapsed quad.
       if (try_move(first, c.point, border_edge(c.a, c.b)))
         append(first);
       else if (try_move(second, c.point, border_edge(c.a, c.b)))

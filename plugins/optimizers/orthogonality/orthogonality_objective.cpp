@@ -1,6 +1,7 @@
 #include "orthogonality_objective.hpp"
 
 #include "parallel_horizons.hpp"
+#include "quad_pieces.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
 
@@ -11,21 +12,6 @@
 
 namespace basinmesh::optimization {
 namespace {
-
-// (di, dj, sector) of a quad's corners as each of its pieces sees them (grid_stack.hpp's sectors).
-struct CornerAt {
-  std::uint32_t di, dj;
-  int sector;
-};
-constexpr std::array<CornerAt, 4> kWhole{{{0, 0, 0}, {1, 0, 2}, {1, 1, 4}, {0, 1, 6}}};
-constexpr std::array<std::array<CornerAt, 3>, 2> kDiagonalPieces{
-    {{{{0, 0, 0}, {1, 0, 2}, {1, 1, 5}}}, {{{0, 0, 1}, {1, 1, 4}, {0, 1, 6}}}}};
-constexpr std::array<std::array<CornerAt, 3>, 2> kAntiDiagonalPieces{
-    {{{{0, 0, 0}, {1, 0, 3}, {0, 1, 6}}}, {{{1, 0, 2}, {1, 1, 4}, {0, 1, 7}}}}};
-
-double turn(const Vec3& o, const Vec3& a, const Vec3& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
 
 // The corner term (cos^2 + e2)^p - e2^p of the angle at o between a and b, and its gradient in
 // o, a, b. With p = 1/2 and e2 > 0 it is a smoothed |cos|: the descent then prefers a few bent
@@ -183,7 +169,7 @@ Vec3 OrthogonalityObjective::at(const Corner& c, const std::vector<double>& z) c
 
 bool OrthogonalityObjective::admissible_cells(std::size_t horizon, const std::vector<double>& z) const {
   for (const Triangle& t : triangles_[horizon])
-    if (!(turn(at(t.c[0], z), at(t.c[1], z), at(t.c[2], z)) > 0)) return false;
+    if (!(plan_turn(at(t.c[0], z), at(t.c[1], z), at(t.c[2], z)) > 0)) return false;
   for (const Hexahedron& c : cells_[horizon])
     if (!(min_scaled_jacobian(c, z) >= c.floor)) return false;
   return true;
@@ -220,7 +206,7 @@ double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector
       const CornerTerm t =
           corner_term(p[k], p[a], p[b], weights_.exponent, weights_.epsilon * weights_.epsilon, g != nullptr);
       // Folded in plan, or bent past the floor (|cos| grows with |theta - 90deg|).
-      if (check && (!(turn(p[k], p[a], p[b]) > 0) || !(t.cos2 <= q.cos_max * q.cos_max)))
+      if (check && (!(plan_turn(p[k], p[a], p[b]) > 0) || !(t.cos2 <= q.cos_max * q.cos_max)))
         return std::numeric_limits<double>::infinity();
       sum += t.value;
       if (!g) continue;

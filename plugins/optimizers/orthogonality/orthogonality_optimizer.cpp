@@ -3,6 +3,7 @@
 #include "horizon_plan.hpp"
 #include "orthogonality_objective.hpp"
 #include "parallel_horizons.hpp"
+#include "worst_quads.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
 #include <basinmesh/optim/steepest_descent.hpp>
@@ -97,27 +98,24 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
   return free;
 }
 
-}  // namespace
-
-GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,
-                                 OrthogonalityReport& report) {
-  GridStack out = grids;
+// The descent of the header on `out`, in rounds.
+void descend(GridStack& out, const OrthogonalitySettings& settings,
+             std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, OrthogonalityReport& report) {
   const std::size_t nh = out.horizons.size();
   std::vector<std::vector<double>> quality(nh);
   smoothing::parallel_horizons(nh, settings.threads,
                                [&](std::size_t h) { quality[h] = quad_orthogonality(out, out.horizons[h]); });
   double worst = 1;
   for (const auto& q : quality) worst = std::min(worst, *std::min_element(q.begin(), q.end()));
+  const double held = worst + kHeldMargin * (1 - worst);
   std::vector<std::vector<std::uint8_t>> free(nh);
-  smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
-    free[h] = free_nodes(out, h, quality[h], worst + kHeldMargin * (1 - worst), settings);
-  });
+  smoothing::parallel_horizons(nh, settings.threads,
+                               [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
   OrthogonalityObjective objective(
       out, free, {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness, settings.threads});
   const auto& nodes = objective.nodes();
   report.free = nodes.size();
-  if (nodes.empty()) return out;
-  std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(nh);
+  if (nodes.empty()) return;
   std::vector<std::size_t> first(nh + 1, nodes.size());  // horizon h's nodes: [first[h], first[h + 1])
   for (std::size_t k = nodes.size(); k-- > 0;) first[nodes[k].horizon] = k;
   for (std::size_t h = nh; h-- > 0;) first[h] = std::min(first[h], first[h + 1]);
@@ -133,7 +131,7 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
     std::vector<std::size_t> kept(nh, 0);
     smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
       if (first[h] == first[h + 1]) return;
-      if (!plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);
+      if (!plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(out.unfolded->horizons[h]);
       HorizonGrid& g = out.horizons[h];
       for (std::size_t k = first[h]; k < first[h + 1]; ++k) {
         const std::size_t v = nodes[k].node;
@@ -159,7 +157,7 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   const auto before = objective.terms(z);
   report.corners_before = report.corners_after = before.corners;
   report.columns_before = report.columns_after = before.columns;
-  if (!std::isfinite(current)) return out;  // folded already: left to the assembler's checks
+  if (!std::isfinite(current)) return;  // folded already: left to the assembler's checks
   optim::DescentSettings descent;
   descent.max_iterations = settings.max_iterations;
   double rho = objective.step_scale();
@@ -201,6 +199,28 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   const auto after = objective.terms(z);
   report.corners_after = after.corners;
   report.columns_after = after.columns;
+  return;
+}
+
+}  // namespace
+
+GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,
+                                 OrthogonalityReport& report) {
+  GridStack out = grids;
+  std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(out.horizons.size());
+  descend(out, settings, plans, report);
+  if (settings.lift) {
+    std::vector<std::vector<std::uint8_t>> movable(out.horizons.size());
+    for (std::size_t h = 0; h < out.horizons.size(); ++h) {
+      const HorizonGrid& g = out.horizons[h];
+      movable[h].assign(out.nodes_per_horizon(), 0);
+      for (std::uint32_t j = 0; j < out.nj; ++j)
+        for (std::uint32_t i = 0; i < out.ni; ++i)
+          movable[h][out.node(i, j)] = !(g.flags[out.node(i, j)] & (kBorder | kFaultPath | kCorner | kRigid)) &&
+                                       (settings.free_fault_neighbours || !smoothing::next_to_fault_path(out, g, i, j));
+    }
+    lift_worst_quads(out, movable, kHeldMargin, plans, report.lift);
+  }
   return out;
 }
 

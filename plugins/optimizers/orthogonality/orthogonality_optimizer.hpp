@@ -8,11 +8,14 @@
 // rounds the nodes land on their own horizon inside their own fault block (HorizonPlan) and the
 // heights are linearised again; a round whose landed stack is not better than the one before it,
 // or is folded in plan, is undone. The stack that comes out is never worse than the one that
-// went in, by the objective, and never folded.
+// went in, by the objective, and never folded. Then, with `lift`, the quads it held are lifted
+// one corner at a time (worst_quads.hpp): the descent's sum cannot raise the minimum.
 //
 // Why not only a Laplacian: harmonic smoothing spreads the distortion a matched fault node or an
 // aligned border node makes, and on modelA2 lowers the mean orthogonality (0.986 -> 0.984 with
 // per_horizon); this lowers the angle errors themselves, the columns' and the corners' at once.
+#include "worst_quads.hpp"
+
 #include <basinmesh/data/grid_stack.hpp>
 
 namespace basinmesh::optimization {
@@ -28,6 +31,7 @@ struct OrthogonalitySettings {
   int reach = 3;                      // rings of nodes around those that move
   int rounds = 3;                     // landings on the horizons
   int max_iterations = 30;            // descent steps per round
+  bool lift = true;                   // then the quads the descent held lifted (worst_quads.hpp)
   int threads = 1;                    // horizons in parallel; the result does not depend on it
 };
 
@@ -39,6 +43,7 @@ struct OrthogonalityReport {
   std::size_t undone = 0;                        // rounds undone
   double corners_before = 0, corners_after = 0;  // sum of the corner terms the free nodes touch
   double columns_before = 0, columns_after = 0;  // sum of the column terms over their column edges
+  LiftReport lift;                               // the worst quads lifted after the descent
 };
 
 GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,

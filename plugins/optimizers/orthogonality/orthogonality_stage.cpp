@@ -55,7 +55,11 @@ class OrthogonalityOptimizer final : public Stage {
         .param<std::int64_t>("rounds", 3, "landings on the horizon (relinearisations)")
         .range(1, 1000)
         .param<std::int64_t>("max_iterations", 30, "descent steps per round")
-        .range(1, 1e7);
+        .range(1, 1e7)
+        .param<bool>("lift", true,
+                     "after the descent, each movable corner of the quads it held (the worst, and those within a "
+                     "tenth of the way from the worst to 1) moves to where the quads around it are best, their "
+                     "worst first: the descent's sum cannot raise the minimum");
   }
 
   void run(RunContext& ctx) override {
@@ -71,6 +75,7 @@ class OrthogonalityOptimizer final : public Stage {
     settings.reach = static_cast<int>(p.integer("reach"));
     settings.rounds = static_cast<int>(p.integer("rounds"));
     settings.max_iterations = static_cast<int>(p.integer("max_iterations"));
+    settings.lift = p.boolean("lift");
     settings.threads = ctx.threads();
     OrthogonalityReport report;
     auto grids = optimize_orthogonality(*ctx.in<GridStack>("grids"), settings, report);
@@ -80,6 +85,12 @@ class OrthogonalityOptimizer final : public Stage {
     ctx.info(std::to_string(report.free) + " free nodes, " + sums + " (" + std::to_string(report.iterations) +
              " steps, " + std::to_string(report.halvings) + " step halvings, " + std::to_string(report.undone) +
              " rounds undone, " + std::to_string(report.kept) + " landings refused)");
+    if (settings.lift) {
+      char lift[200];
+      std::snprintf(lift, sizeof lift, "%zu worst quads lifted in %zu node moves: worst orthogonality %.4f -> %.4f",
+                    report.lift.quads, report.lift.moves, report.lift.worst_before, report.lift.worst_after);
+      ctx.info(lift);
+    }
     ctx.out("grids", std::move(grids));
   }
 };

@@ -1,0 +1,185 @@
+#include "worst_quads.hpp"
+
+#include "orthogonality_objective.hpp"
+#include "quad_pieces.hpp"
+
+#include <basinmesh/data/cell_geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace basinmesh::optimization {
+namespace {
+
+constexpr int kSweeps = 4;      // passes over the quads near the worst, while one moves a node
+constexpr int kLevels = 6;      // step halvings of the compass search, from a quarter of an edge
+constexpr int kSteps = 8;       // steps per level
+constexpr double kRise = 1e-9;  // the least rise of the score that counts
+constexpr double kMeanWeight = 3;
+
+// The whole quads with corner (i,j): their worst orthogonality and their mean.
+struct Around {
+  double worst = 2, mean = 1;
+  // Lifted: the worst no lower and the score higher. The mean is in the score so that a move
+  // trades little of the neighbours' quality for the worst's (max-min alone took modelA2's P5 from
+  // 0.9966 to 0.9954 and its mean from 0.9874 to 0.9869; with 3 x the mean, 0.9962 and 0.9875).
+  [[nodiscard]] double score() const { return worst + kMeanWeight * mean; }
+  [[nodiscard]] bool better_than(const Around& o) const { return worst >= o.worst && score() > o.score() + kRise; }
+};
+
+// Around (i,j), or nothing when a quad or a triangle of a quad a fault cuts along its diagonal,
+// with that corner, is folded in plan.
+std::optional<Around> around(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
+  Around out;
+  double sum = 0;
+  int n = 0;
+  for (std::uint32_t qj = j ? j - 1 : 0; qj <= j && qj + 1 < grids.nj; ++qj)
+    for (std::uint32_t qi = i ? i - 1 : 0; qi <= i && qi + 1 < grids.ni; ++qi) {
+      const auto& walls = g.edge_fault[grids.node(qi, qj)];
+      if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) {
+        for (const auto& piece : walls[kDiagonal] >= 0 ? kDiagonalPieces : kAntiDiagonalPieces) {
+          std::array<Vec3, 3> p{};
+          bool has = false;
+          for (int k = 0; k < 3; ++k) {
+            const std::uint32_t ci = qi + piece[k].di, cj = qj + piece[k].dj;
+            has = has || (ci == i && cj == j);
+            p[k] = copy_xyz(g, grids.node(ci, cj), node_copy(grids, g, ci, cj, piece[k].sector));
+          }
+          if (has && !(plan_turn(p[0], p[1], p[2]) > 0)) return std::nullopt;
+        }
+        continue;
+      }
+      const auto p = quad_corners(grids, g, qi, qj);
+      for (int k = 0; k < 4; ++k)
+        if (!(plan_turn(p[k], p[(k + 1) % 4], p[(k + 3) % 4]) > 0)) return std::nullopt;
+      const double q = quad_orthogonality(p);
+      out.worst = std::min(out.worst, q);
+      sum += q;
+      ++n;
+    }
+  if (n) out.mean = sum / n;
+  return out;
+}
+
+// The scaled Jacobians of the column cells above and below the quads with corner (i,j) of
+// horizon h, in a fixed order (which cells exist does not depend on where the node is).
+std::vector<double> cells_around(const GridStack& grids, std::size_t h, std::uint32_t i, std::uint32_t j) {
+  std::vector<double> out;
+  for (const std::size_t upper : {h - 1, h}) {
+    if (upper >= grids.horizons.size() || upper + 1 >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
+    for (std::uint32_t qj = j ? j - 1 : 0; qj <= j && qj + 1 < grids.nj; ++qj)
+      for (std::uint32_t qi = i ? i - 1 : 0; qi <= i && qi + 1 < grids.ni; ++qi)
+        if (const auto cell = column_cell(grids, upper, qi, qj))
+          out.push_back(scaled_jacobian(CellType::hexahedron, *cell));
+  }
+  return out;
+}
+
+double stack_worst(const GridStack& grids) {
+  double worst = 1;
+  for (const HorizonGrid& g : grids.horizons)
+    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+        const auto& walls = g.edge_fault[grids.node(i, j)];
+        if (walls[kDiagonal] < 0 && walls[kAntiDiagonal] < 0)
+          worst = std::min(worst, quad_orthogonality(quad_corners(grids, g, i, j)));
+      }
+  return worst;
+}
+
+// Node (i,j) of horizon h moved by compass search to where the quads around it are best (Around);
+// returns the steps taken.
+std::size_t lift_node(GridStack& grids, std::size_t h, std::uint32_t i, std::uint32_t j,
+                      const smoothing::HorizonPlan& plan) {
+  HorizonGrid& g = grids.horizons[h];
+  const std::size_t v = grids.node(i, j);
+  const auto start = around(grids, g, i, j);
+  if (!start) return 0;  // folded already: the assembler's checks say so
+  Around best = *start;
+  std::vector<double> floors = cells_around(grids, h, i, j);
+  for (double& f : floors)  // a cell the assembler does not build as a hexahedron has no floor
+    f = f > 0 ? std::min(OrthogonalityObjective::kCellFloor, f - 1e-12) : -std::numeric_limits<double>::infinity();
+  auto cells_kept = [&] {
+    const auto now = cells_around(grids, h, i, j);
+    for (std::size_t k = 0; k < now.size(); ++k)
+      if (!(now[k] >= floors[k])) return false;
+    return true;
+  };
+  double length = 0;
+  int edges = 0;
+  for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+    const auto ii = static_cast<std::int64_t>(i) + di, jj = static_cast<std::int64_t>(j) + dj;
+    if (ii < 0 || jj < 0 || ii >= grids.ni || jj >= grids.nj) continue;
+    const Vec3& w = g.xyz[grids.node(static_cast<std::uint32_t>(ii), static_cast<std::uint32_t>(jj))];
+    length += std::hypot(w[0] - g.xyz[v][0], w[1] - g.xyz[v][1]);
+    ++edges;
+  }
+  if (edges == 0) return 0;
+  constexpr double r = 0.7071067811865476;
+  constexpr std::array<std::array<double, 2>, 8> kCompass{
+      {{1, 0}, {r, r}, {0, 1}, {-r, r}, {-1, 0}, {-r, -r}, {0, -1}, {r, -r}}};
+  std::size_t steps = 0;
+  double s = 0.25 * length / edges;
+  for (int level = 0; level < kLevels; ++level, s /= 2)
+    for (int step = 0; step < kSteps; ++step) {
+      const Vec3 at = g.xyz[v];
+      const Vec2 at_uv = g.uv[v];
+      std::optional<smoothing::Landing> chosen;
+      Around chosen_around = best;
+      for (const auto& d : kCompass) {
+        const auto landing = plan.land(g.block[v], {at[0] + s * d[0], at[1] + s * d[1]});
+        if (!landing) continue;
+        g.xyz[v] = landing->xyz;
+        g.uv[v] = landing->uv;
+        if (const auto a = around(grids, g, i, j); a && a->better_than(chosen_around) && cells_kept()) {
+          chosen_around = *a;
+          chosen = landing;
+        }
+        g.xyz[v] = at;
+        g.uv[v] = at_uv;
+      }
+      if (!chosen) break;
+      g.xyz[v] = chosen->xyz;
+      g.uv[v] = chosen->uv;
+      best = chosen_around;
+      ++steps;
+    }
+  return steps;
+}
+
+}  // namespace
+
+void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8_t>>& movable, double margin,
+                      std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, LiftReport& report) {
+  report.worst_before = report.worst_after = stack_worst(grids);
+  const double below = report.worst_before + margin * (1 - report.worst_before);
+  for (int sweep = 0; sweep < kSweeps; ++sweep) {
+    const std::size_t moves = report.moves;
+    for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
+      const HorizonGrid& g = grids.horizons[h];
+      std::vector<std::pair<double, std::size_t>> low;  // (orthogonality, quad), worst first
+      for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+        for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+          const auto& walls = g.edge_fault[grids.node(i, j)];
+          if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;
+          if (const double q = quad_orthogonality(quad_corners(grids, g, i, j)); q < below)
+            low.emplace_back(q, grids.node(i, j));
+        }
+      std::sort(low.begin(), low.end());
+      if (sweep == 0) report.quads += low.size();
+      if (!low.empty() && !plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);
+      for (const auto& [q, quad] : low) {
+        const auto qi = static_cast<std::uint32_t>(quad % grids.ni), qj = static_cast<std::uint32_t>(quad / grids.ni);
+        for (const CornerAt& c : kWhole)
+          if (movable[h][grids.node(qi + c.di, qj + c.dj)])
+            report.moves += lift_node(grids, h, qi + c.di, qj + c.dj, *plans[h]);
+      }
+    }
+    if (report.moves == moves) break;
+  }
+  report.worst_after = stack_worst(grids);
+}
+
+}  // namespace basinmesh::optimization

@@ -1,0 +1,33 @@
+#pragma once
+// The worst quads lifted one node at a time, after the descent. The descent lowers a sum, and the
+// floor that keeps the stack's worst quad from getting worse makes the optimizer hold that quad's
+// corners: the minimum it leaves is the one it found. Here each movable corner of a quad near the
+// worst (below worst + margin (1 - worst)) moves in plan, by a compass search, landed on its own
+// horizon inside its own fault block (HorizonPlan). A step is kept only if the worst of the whole
+// quads around the node does not fall and their worst + 3 x their mean rises (max-min alone bent
+// the neighbours: on modelA2 it lowered the mean orthogonality), nothing around the node folds in
+// plan, and no column hexahedron around it falls under the objective's floor (or its own start,
+// if that is lower). Horizons in order, each one's quads worst first: the result does not depend
+// on the thread count.
+#include "horizon_plan.hpp"
+
+#include <basinmesh/data/grid_stack.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace basinmesh::optimization {
+
+struct LiftReport {
+  std::size_t quads = 0;                     // quads lifted
+  std::size_t moves = 0;                     // accepted node moves
+  double worst_before = 1, worst_after = 1;  // the stack's worst whole-quad orthogonality
+};
+
+// movable[h][v]: node v of horizon h may move (one copy, interior, off the fault paths). The quads
+// lifted are those below the stack's worst + margin (1 - worst).
+void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8_t>>& movable, double margin,
+                      std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, LiftReport& report);
+
+}  // namespace basinmesh::optimization
