@@ -137,14 +137,19 @@ class Mesher(unittest.TestCase):
 
     def test_modelA4_a_fault_ending_inside_the_model(self):
         # F1 ends inside the model, its tip 3 km apart between horizons: each horizon takes the part
-        # of the chain its trace reaches; near the tip crossing lips are welded.
-        out = self.tmp / "a4.vtu"
-        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "grid.cells=[50,50]"],
-                           capture_output=True, text=True)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        report = self.check(out, BOX_VOLUME, 1e-3)
-        self.assertGreaterEqual(report["hex_fraction_by_count"], 0.75)
-        self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.90)
+        # of the chain its trace reaches; near the tip crossing lips are welded. At the default
+        # 100 x 100, F2's trace moves 1.7 km along the south side between horizons, past ten of its
+        # Coons neighbours: the border nodes between it and the corner are spread again over the
+        # whole stretch (before, they kept their places and the quad next to it folded).
+        for cells in ("[50,50]", "[100,100]"):
+            out = self.tmp / f"a4-{cells[1:-1].replace(',', 'x')}.vtu"
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", f"grid.cells={cells}"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            report = self.check(out, BOX_VOLUME, 1e-3)
+            self.assertGreaterEqual(report["hex_fraction_by_count"], 0.75, cells)
+            self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.90, cells)
+            self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.2, cells)
 
     def test_modelA2_every_node_lies_on_its_horizon(self):
         """Each hexahedron's top corners on its upper horizon, bottom corners on its lower one (so it lies
@@ -300,16 +305,17 @@ class Mesher(unittest.TestCase):
 
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
-            # At 100 x 100 F2's trace moves 3 km along the south side between horizons: too far to follow.
-            "modelA4": "moves too far between horizons for one grid line to follow it",
-            "modelA5": "fault f1 leaves 3 lips on the horizon (faults that meet?)",
+            "modelA5": ([], "fault f1 leaves 3 lips on the horizon (faults that meet?)",
+                        "not supported yet"),
+            # At 60 x 60 a column cell F1 cuts near its tip would be inverted.
+            "modelA4": (["--set", "grid.cells=[60,60]"], "a tetra would be inverted", "nothing was written"),
         }
-        for name, message in cases.items():
+        for name, (args, message, tail) in cases.items():
             out = self.tmp / f"{name}.vtu"
-            r = subprocess.run([BIN, "mesh", str(self.ringmesh(name)), str(out)], capture_output=True, text=True)
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh(name)), str(out), *args], capture_output=True, text=True)
             self.assertEqual(r.returncode, 1, name)
             self.assertIn(message, r.stderr, name)
-            self.assertRegex(r.stderr, "not supported yet|try other cells, or placement: per_horizon", name)
+            self.assertIn(tail, r.stderr, name)
             self.assertFalse(out.exists(), name)
 
 

@@ -352,39 +352,50 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
   std::vector<std::size_t> anchors;
   for (std::size_t k = 0; k < loop.size(); ++k)
     if (g.flags[loop[k]] & (kCorner | kFaultPath)) anchors.push_back(k);
-  for (std::size_t a = 0; a < anchors.size(); ++a) {
-    const std::size_t from = anchors[a];
-    const std::size_t to = a + 1 < anchors.size() ? anchors[a + 1] : anchors[0] + loop.size();
-    std::vector<double> s{0.0};  // arc length of the Coons nodes from `from`
-    for (std::size_t k = from + 1; k <= to; ++k)
-      s.push_back(s.back() + dist(coons.uv[loop[(k - 1) % loop.size()]], coons.uv[loop[k % loop.size()]]));
-    // The moved ends, as arc lengths along the same Coons side.
+  const auto nl = static_cast<std::int64_t>(loop.size());
+  auto at_loop = [&](std::int64_t k) { return loop[static_cast<std::size_t>(((k % nl) + nl) % nl)]; };
+  const auto na = static_cast<std::int64_t>(anchors.size());
+  // Anchor a's loop index, unwrapped: a < 0 and a >= na are the anchors of the loop before and after.
+  auto anchor = [&](std::int64_t a) {
+    const std::int64_t wraps = a >= 0 ? a / na : -((-a + na - 1) / na);
+    return static_cast<std::int64_t>(anchors[static_cast<std::size_t>(a - wraps * na)]) + wraps * nl;
+  };
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t from = anchor(a), to = anchor(a + 1);
+    // The Coons border from the anchor before `from` to the one after `to`: a moved end may have
+    // passed its Coons neighbours, and even where the next anchor was on the Coons grid.
+    const std::int64_t first = std::max(anchor(a - 1), to - nl), last = std::min(anchor(a + 2), from + nl);
+    std::vector<double> s{0.0};  // arc length of the Coons nodes from `first` (index k - first)
+    for (std::int64_t k = first + 1; k <= last; ++k)
+      s.push_back(s.back() + dist(coons.uv[at_loop(k - 1)], coons.uv[at_loop(k)]));
+    auto arc = [&](std::int64_t k) { return s[static_cast<std::size_t>(k - first)]; };
+    // The moved ends, as arc lengths along that stretch of the Coons border.
     auto along = [&](const Vec2& p) {
       double best = std::numeric_limits<double>::max(), at = 0;
-      for (std::size_t k = from; k < to; ++k) {
-        const Vec2& a0 = coons.uv[loop[k % loop.size()]];
-        const Vec2& b0 = coons.uv[loop[(k + 1) % loop.size()]];
+      for (std::int64_t k = first; k < last; ++k) {
+        const Vec2& a0 = coons.uv[at_loop(k)];
+        const Vec2& b0 = coons.uv[at_loop(k + 1)];
         const Vec2 d{b0[0] - a0[0], b0[1] - a0[1]};
         const double len2 = d[0] * d[0] + d[1] * d[1];
         const double t = len2 > 0 ? std::clamp(((p[0] - a0[0]) * d[0] + (p[1] - a0[1]) * d[1]) / len2, 0.0, 1.0) : 0.0;
         if (const double e = dist(p, {a0[0] + t * d[0], a0[1] + t * d[1]}); e < best) {
           best = e;
-          at = s[k - from] + t * (s[k - from + 1] - s[k - from]);
+          at = arc(k) + t * (arc(k + 1) - arc(k));
         }
       }
       return at;
     };
-    const double s0 = along(g.uv[loop[from]]);
-    const double s1 = along(g.uv[loop[to % loop.size()]]);
-    for (std::size_t k = from + 1; k < to; ++k) {
-      const double target = s0 + (s[k - from] / s.back()) * (s1 - s0);
-      std::size_t m = 1;
-      while (m + 1 < s.size() && s[m] < target) ++m;
-      const Vec2& a0 = coons.uv[loop[(from + m - 1) % loop.size()]];
-      const Vec2& b0 = coons.uv[loop[(from + m) % loop.size()]];
-      const double span = s[m] - s[m - 1];
-      const double f = span > 0 ? std::clamp((target - s[m - 1]) / span, 0.0, 1.0) : 0.0;
-      g.uv[loop[k % loop.size()]] = {a0[0] + f * (b0[0] - a0[0]), a0[1] + f * (b0[1] - a0[1])};
+    const double s0 = along(g.uv[at_loop(from)]);
+    const double s1 = along(g.uv[at_loop(to)]);
+    for (std::int64_t k = from + 1; k < to; ++k) {
+      const double target = s0 + ((arc(k) - arc(from)) / (arc(to) - arc(from))) * (s1 - s0);
+      std::int64_t m = first + 1;
+      while (m < last && arc(m) < target) ++m;
+      const Vec2& a0 = coons.uv[at_loop(m - 1)];
+      const Vec2& b0 = coons.uv[at_loop(m)];
+      const double span = arc(m) - arc(m - 1);
+      const double f = span > 0 ? std::clamp((target - arc(m - 1)) / span, 0.0, 1.0) : 0.0;
+      g.uv[at_loop(k)] = {a0[0] + f * (b0[0] - a0[0]), a0[1] + f * (b0[1] - a0[1])};
     }
   }
   // Interior: Laplace of the displacement, fixed on the border and the fault chains.
