@@ -470,6 +470,24 @@ class FaultBands(unittest.TestCase):
         self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
         self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
 
+    def test_orthogonality_optimizer_with_shared_placement_keeps_the_cut_cells(self):
+        """With placement shared the assembler cuts the cells beside a fault path in ways the
+        objective does not see: fault_neighbours auto keeps those nodes fixed there. On modelA4 at
+        100 x 100 freeing them inverts a pyramid, which the assembler refuses (nothing written)."""
+        model = self.ringmesh("modelA4")
+        text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text()
+        for neighbours, ok in (("auto", True), ("free", False)):
+            out = self.tmp / f"{neighbours}.vtu"
+            r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
+                              "match.placement=shared", "--set", f"orthogonalize.fault_neighbours={neighbours}")
+            if ok:
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.check(out, BOX_VOLUME, 1e-3)
+            else:
+                self.assertEqual(r.returncode, 1, r.stderr)
+                self.assertIn("would be inverted", r.stderr)
+                self.assertFalse(out.exists())
+
     def test_bands_fill_layer_by_layer_where_tetgen_fails(self):
         """A part TetGen fails on is filled again layer by layer: the layers share their horizon and
         fault facets, which -Y keeps, so the mesh is as conforming, exact and labelled as in one go."""

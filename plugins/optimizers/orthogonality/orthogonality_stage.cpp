@@ -41,10 +41,13 @@ class OrthogonalityOptimizer final : public Stage {
         .range(0.5, 8)
         .param<double>("epsilon", 1e-3, "of F: where the smoothed |x| turns quadratic (a cosine, a tangent)")
         .range(0, 1)
-        .param<std::string>("fault_neighbours", "free",
-                            "the nodes beside a fault path: free (they straighten the quads a matched node bent) or "
-                            "fixed")
-        .choices({"fixed", "free"})
+        .param<std::string>("fault_neighbours", "auto",
+                            "the nodes beside a fault path: free (they straighten the quads a matched node bent), "
+                            "fixed, or auto: free where the faults' walls move between horizons (placement "
+                            "per_horizon, whose cut cells the objective checks), fixed where they do not (placement "
+                            "shared: the assembler cuts the cells beside a fault path in ways the objective does not "
+                            "see; on modelA4 at 100x100 a free node there inverted a pyramid)")
+        .choices({"auto", "fixed", "free"})
         .param<double>("threshold", 1.0,
                        "quads whose orthogonality (worst corner, 1 - |θ - 90°|/90°) is below this are straightened")
         .range(0, 1)
@@ -69,7 +72,9 @@ class OrthogonalityOptimizer final : public Stage {
     settings.stiffness = p.real("stiffness");
     settings.exponent = p.real("exponent");
     settings.epsilon = p.real("epsilon");
-    settings.free_fault_neighbours = p.string("fault_neighbours") == "free";
+    const std::string neighbours = p.string("fault_neighbours");
+    const auto& in = *ctx.in<GridStack>("grids");
+    settings.free_fault_neighbours = neighbours == "free" || (neighbours == "auto" && fault_walls_move(in));
     settings.threshold = p.real("threshold");
     settings.tilt_threshold = p.real("tilt_threshold");
     settings.reach = static_cast<int>(p.integer("reach"));
@@ -78,7 +83,7 @@ class OrthogonalityOptimizer final : public Stage {
     settings.lift = p.boolean("lift");
     settings.threads = ctx.threads();
     OrthogonalityReport report;
-    auto grids = optimize_orthogonality(*ctx.in<GridStack>("grids"), settings, report);
+    auto grids = optimize_orthogonality(in, settings, report);
     char sums[160];
     std::snprintf(sums, sizeof sums, "sum of corner terms %.6g -> %.6g, of column terms %.6g -> %.6g",
                   report.corners_before, report.corners_after, report.columns_before, report.columns_after);
