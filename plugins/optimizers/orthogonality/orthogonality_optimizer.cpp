@@ -38,6 +38,17 @@ std::vector<double> quad_orthogonality(const GridStack& grids, const HorizonGrid
   return quality;
 }
 
+// The nodes of a horizon either step may move: interior, not on a fault path, and beside one only
+// if the settings free those.
+std::vector<std::uint8_t> movable_nodes(const GridStack& grids, const HorizonGrid& g, const OrthogonalitySettings& s) {
+  std::vector<std::uint8_t> movable(grids.nodes_per_horizon(), 0);
+  for (std::uint32_t j = 0; j < grids.nj; ++j)
+    for (std::uint32_t i = 0; i < grids.ni; ++i)
+      movable[grids.node(i, j)] = !(g.flags[grids.node(i, j)] & (kBorder | kFaultPath | kCorner | kRigid)) &&
+                                  (s.free_fault_neighbours || !smoothing::next_to_fault_path(grids, g, i, j));
+  return movable;
+}
+
 // Horizon h's nodes that may move: interior, not on a fault path, and at most `reach` rings from
 // a quad whose orthogonality is below `threshold` or from a node whose column edge up or down
 // tilts more than `tilt_threshold` (far from all of those there is nothing to straighten); and
@@ -88,13 +99,8 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
               break;
             }
       }
-  std::vector<std::uint8_t> free(grids.nodes_per_horizon(), 0);
-  for (std::uint32_t j = 0; j < nj; ++j)
-    for (std::uint32_t i = 0; i < ni; ++i) {
-      const std::size_t v = grids.node(i, j);
-      free[v] = rings[v] >= 0 && !hold[v] && !(g.flags[v] & (kBorder | kFaultPath | kCorner | kRigid)) &&
-                (s.free_fault_neighbours || !smoothing::next_to_fault_path(grids, g, i, j));
-    }
+  std::vector<std::uint8_t> free = movable_nodes(grids, g, s);
+  for (std::size_t v = 0; v < free.size(); ++v) free[v] = free[v] && rings[v] >= 0 && !hold[v];
   return free;
 }
 
@@ -199,7 +205,6 @@ void descend(GridStack& out, const OrthogonalitySettings& settings,
   const auto after = objective.terms(z);
   report.corners_after = after.corners;
   report.columns_after = after.columns;
-  return;
 }
 
 }  // namespace
@@ -210,15 +215,8 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(out.horizons.size());
   descend(out, settings, plans, report);
   if (settings.lift) {
-    std::vector<std::vector<std::uint8_t>> movable(out.horizons.size());
-    for (std::size_t h = 0; h < out.horizons.size(); ++h) {
-      const HorizonGrid& g = out.horizons[h];
-      movable[h].assign(out.nodes_per_horizon(), 0);
-      for (std::uint32_t j = 0; j < out.nj; ++j)
-        for (std::uint32_t i = 0; i < out.ni; ++i)
-          movable[h][out.node(i, j)] = !(g.flags[out.node(i, j)] & (kBorder | kFaultPath | kCorner | kRigid)) &&
-                                       (settings.free_fault_neighbours || !smoothing::next_to_fault_path(out, g, i, j));
-    }
+    std::vector<std::vector<std::uint8_t>> movable;
+    for (const HorizonGrid& g : out.horizons) movable.push_back(movable_nodes(out, g, settings));
     lift_worst_quads(out, movable, kHeldMargin, plans, report.lift);
   }
   return out;
