@@ -8,8 +8,9 @@ out=${OUT_DIR:-$root/out}
 mkdir -p "$out"
 "$root/build/bin/basinmesh" run "$root/workflows/sample-basin.yaml" \
   --set surfaces.path="$out/sample-basin.vtp" --set write.path="$out/sample-basin.vtu" \
-  --report "$out/sample-basin.run.json"
+  --set report.path="$out/sample-basin.quality.json" --report "$out/sample-basin.run.json"
 echo
 echo "Volume mesh: $out/sample-basin.vtu (open it in ParaView; colour by 'layer', 'block' or 'cell_type')"
 echo "Surfaces: $out/sample-basin.vtp (colour by 'surface' or 'role')"
+echo "Quality report: $out/sample-basin.quality.json"
 echo "Run report: $out/sample-basin.run.json"
