@@ -355,9 +355,9 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
   const auto nl = static_cast<std::int64_t>(loop.size());
   auto at_loop = [&](std::int64_t k) { return loop[static_cast<std::size_t>(((k % nl) + nl) % nl)]; };
   const auto na = static_cast<std::int64_t>(anchors.size());
-  // Anchor a's loop index, unwrapped: a < 0 and a >= na are the anchors of the loop before and after.
+  // Anchor a's loop index, unwrapped: a = -1 and a >= na are anchors of the loop before and after.
   auto anchor = [&](std::int64_t a) {
-    const std::int64_t wraps = a >= 0 ? a / na : -((-a + na - 1) / na);
+    const std::int64_t wraps = a < 0 ? -1 : a / na;
     return static_cast<std::int64_t>(anchors[static_cast<std::size_t>(a - wraps * na)]) + wraps * nl;
   };
   for (std::int64_t a = 0; a < na; ++a) {

@@ -25,19 +25,6 @@ double tilt_degrees(const Vec3& a, const Vec3& b) {
   return std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
 }
 
-// Every whole quad's orthogonality (kernel quad_orthogonality, as analyzers.quality reports it),
-// indexed like its node (i,j); 2 for a quad a fault cuts along its diagonal and the last row and column.
-std::vector<double> quad_orthogonality(const GridStack& grids, const HorizonGrid& g) {
-  std::vector<double> quality(grids.nodes_per_horizon(), 2.0);
-  for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
-    for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
-      const auto& walls = g.edge_fault[grids.node(i, j)];
-      if (walls[kDiagonal] < 0 && walls[kAntiDiagonal] < 0)
-        quality[grids.node(i, j)] = basinmesh::quad_orthogonality(quad_corners(grids, g, i, j));
-    }
-  return quality;
-}
-
 // The nodes of a horizon either step may move: interior, not on a fault path, and beside one only
 // if the settings free those.
 std::vector<std::uint8_t> movable_nodes(const GridStack& grids, const HorizonGrid& g, const OrthogonalitySettings& s) {
@@ -110,7 +97,7 @@ void descend(GridStack& out, const OrthogonalitySettings& settings,
   const std::size_t nh = out.horizons.size();
   std::vector<std::vector<double>> quality(nh);
   smoothing::parallel_horizons(nh, settings.threads,
-                               [&](std::size_t h) { quality[h] = quad_orthogonality(out, out.horizons[h]); });
+                               [&](std::size_t h) { quality[h] = whole_quad_orthogonality(out, out.horizons[h]); });
   double worst = 1;
   for (const auto& q : quality) worst = std::min(worst, *std::min_element(q.begin(), q.end()));
   const double held = worst + kHeldMargin * (1 - worst);

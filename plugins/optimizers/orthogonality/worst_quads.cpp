@@ -79,13 +79,10 @@ std::vector<double> cells_around(const GridStack& grids, std::size_t h, std::uin
 
 double stack_worst(const GridStack& grids) {
   double worst = 1;
-  for (const HorizonGrid& g : grids.horizons)
-    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
-      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
-        const auto& walls = g.edge_fault[grids.node(i, j)];
-        if (walls[kDiagonal] < 0 && walls[kAntiDiagonal] < 0)
-          worst = std::min(worst, quad_orthogonality(quad_corners(grids, g, i, j)));
-      }
+  for (const HorizonGrid& g : grids.horizons) {
+    const auto quality = whole_quad_orthogonality(grids, g);
+    worst = std::min(worst, *std::min_element(quality.begin(), quality.end()));
+  }
   return worst;
 }
 
@@ -151,6 +148,17 @@ std::size_t lift_node(GridStack& grids, std::size_t h, std::uint32_t i, std::uin
 
 }  // namespace
 
+std::vector<double> whole_quad_orthogonality(const GridStack& grids, const HorizonGrid& g) {
+  std::vector<double> quality(grids.nodes_per_horizon(), 2.0);
+  for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+    for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+      const auto& walls = g.edge_fault[grids.node(i, j)];
+      if (walls[kDiagonal] < 0 && walls[kAntiDiagonal] < 0)
+        quality[grids.node(i, j)] = quad_orthogonality(quad_corners(grids, g, i, j));
+    }
+  return quality;
+}
+
 void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8_t>>& movable, double margin,
                       std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, LiftReport& report) {
   report.worst_before = report.worst_after = stack_worst(grids);
@@ -158,15 +166,10 @@ void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8
   for (int sweep = 0; sweep < kSweeps; ++sweep) {
     const std::size_t moves = report.moves;
     for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
-      const HorizonGrid& g = grids.horizons[h];
+      const auto quality = whole_quad_orthogonality(grids, grids.horizons[h]);
       std::vector<std::pair<double, std::size_t>> low;  // (orthogonality, quad), worst first
-      for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
-        for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
-          const auto& walls = g.edge_fault[grids.node(i, j)];
-          if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;
-          if (const double q = quad_orthogonality(quad_corners(grids, g, i, j)); q < below)
-            low.emplace_back(q, grids.node(i, j));
-        }
+      for (std::size_t q = 0; q < quality.size(); ++q)
+        if (quality[q] < below) low.emplace_back(quality[q], q);
       std::sort(low.begin(), low.end());
       if (sweep == 0) report.quads += low.size();
       if (!low.empty() && !plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);

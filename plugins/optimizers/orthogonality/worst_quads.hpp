@@ -25,6 +25,10 @@ struct LiftReport {
   double worst_before = 1, worst_after = 1;  // the stack's worst whole-quad orthogonality
 };
 
+// Every whole quad's orthogonality (kernel quad_orthogonality, as analyzers.quality reports it),
+// indexed like its node (i,j); 2 for a quad a fault cuts along its diagonal and the last row and column.
+std::vector<double> whole_quad_orthogonality(const GridStack& grids, const HorizonGrid& g);
+
 // movable[h][v]: node v of horizon h may move (one copy, interior, off the fault paths). The quads
 // lifted are those below the stack's worst + margin (1 - worst).
 void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8_t>>& movable, double margin,
