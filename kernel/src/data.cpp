@@ -67,7 +67,7 @@ std::string_view to_string(CellType type) {
   return "unknown";
 }
 
-void VolumeMesh::add_cell(CellType type, std::initializer_list<std::int64_t> nodes) {
+void VolumeMesh::add_cell(CellType type, std::span<const std::int64_t> nodes) {
   if (static_cast<int>(nodes.size()) != node_count(type))
     throw std::invalid_argument("a " + std::string(to_string(type)) + " takes " + std::to_string(node_count(type)) +
                                 " nodes, got " + std::to_string(nodes.size()));

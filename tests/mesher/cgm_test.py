@@ -140,8 +140,11 @@ class Mesher(unittest.TestCase):
         # of the chain its trace reaches; near the tip crossing lips are welded. At the default
         # 100 x 100, F2's trace moves 1.7 km along the south side between horizons, past ten of its
         # Coons neighbours: the border nodes between it and the corner are spread again over the
-        # whole stretch (before, they kept their places and the quad next to it folded).
-        for cells in ("[50,50]", "[100,100]"):
+        # whole stretch (before, they kept their places and the quad next to it folded). At 60 and
+        # 110 a column F1 cuts near its tip is so sheared that its centre sees a face from behind
+        # (the apex is then the deepest point of its kernel); at 90 a wedge extruded along F1
+        # inverts (that column is then cut from one apex too). All three were refused before.
+        for cells in ("[50,50]", "[60,60]", "[90,90]", "[100,100]", "[110,110]"):
             out = self.tmp / f"a4-{cells[1:-1].replace(',', 'x')}.vtu"
             r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", f"grid.cells={cells}"],
                                capture_output=True, text=True)
@@ -307,8 +310,6 @@ class Mesher(unittest.TestCase):
         cases = {
             "modelA5": ([], "fault f1 leaves 3 lips on the horizon (faults that meet?)",
                         "not supported yet"),
-            # At 60 x 60 a column cell F1 cuts near its tip would be inverted.
-            "modelA4": (["--set", "grid.cells=[60,60]"], "a tetra would be inverted", "nothing was written"),
         }
         for name, (args, message, tail) in cases.items():
             out = self.tmp / f"{name}.vtu"

@@ -1,8 +1,11 @@
 #include "fault_conformity.hpp"
 
+#include "cell_kernel.hpp"
+
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -15,6 +18,9 @@ class Emitter {
 
   void cell(CellType type, std::initializer_list<std::int64_t> nodes, const ColumnCell& from) {
     mesh_.add_cell(type, nodes);
+    count(type, from);
+  }
+  void count(CellType type, const ColumnCell& from) {
     layer_.values.push_back(from.layer);
     block_.values.push_back(from.block);
     switch (type) {
@@ -38,46 +44,95 @@ class Emitter {
     mesh_.face_offsets.push_back(static_cast<std::int64_t>(mesh_.face_connectivity.size()));
     mesh_.face_tag.push_back(tag);
   }
-  // A wedge between triangles t and s (t[k] joined to s[k]), ordered so that its volume is positive.
-  void wedge(const std::array<std::int64_t, 3>& t, const std::array<std::int64_t, 3>& s, const ColumnCell& from) {
-    std::array<Vec3, 6> p{};
-    const std::array<std::int64_t, 6> ids{t[0], t[1], t[2], s[0], s[1], s[2]};
-    for (int k = 0; k < 6; ++k)
-      for (int d = 0; d < 3; ++d) p[k][d] = mesh_.points[static_cast<std::size_t>(ids[k]) * 3 + d];
-    if (cell_volume(CellType::wedge, p) > 0)
-      cell(CellType::wedge, {t[0], t[1], t[2], s[0], s[1], s[2]}, from);
-    else
-      cell(CellType::wedge, {t[0], t[2], t[1], s[0], s[2], s[1]}, from);
+  // A cell through ids (VTK order) or through their mirror image, whichever has a positive
+  // volume, with its scaled Jacobian.
+  struct Oriented {
+    CellType type;
+    std::vector<std::int64_t> ids;
+    double quality;
+  };
+  [[nodiscard]] Oriented orient(CellType type, std::vector<std::int64_t> ids) const {
+    std::vector<Vec3> p(ids.size());
+    auto measure = [&] {
+      for (std::size_t k = 0; k < ids.size(); ++k) p[k] = point(ids[k]);
+      return cell_volume(type, p);
+    };
+    if (!(measure() > 0)) {
+      if (type == CellType::wedge) {
+        std::swap(ids[1], ids[2]);
+        std::swap(ids[4], ids[5]);
+      } else {
+        std::swap(ids[1], ids[type == CellType::pyramid ? 3 : 2]);
+      }
+      measure();
+    }
+    return {type, std::move(ids), scaled_jacobian(type, p)};
   }
-  // A pyramid over quad q (either orientation) with apex o, ordered so that its volume is positive.
-  void pyramid(const std::array<std::int64_t, 4>& q, std::int64_t o, const ColumnCell& from) {
-    std::array<Vec3, 5> p{};
-    const std::array<std::int64_t, 5> ids{q[0], q[1], q[2], q[3], o};
-    for (int k = 0; k < 5; ++k)
-      for (int d = 0; d < 3; ++d) p[k][d] = mesh_.points[static_cast<std::size_t>(ids[k]) * 3 + d];
-    if (cell_volume(CellType::pyramid, p) > 0)
-      cell(CellType::pyramid, {q[0], q[1], q[2], q[3], o}, from);
-    else
-      cell(CellType::pyramid, {q[0], q[3], q[2], q[1], o}, from);
-  }
-  void tetra(const std::array<std::int64_t, 4>& t, const ColumnCell& from) {
-    std::array<Vec3, 4> p{};
-    for (int k = 0; k < 4; ++k)
-      for (int d = 0; d < 3; ++d) p[k][d] = mesh_.points[static_cast<std::size_t>(t[k]) * 3 + d];
-    if (cell_volume(CellType::tetra, p) > 0)
-      cell(CellType::tetra, {t[0], t[1], t[2], t[3]}, from);
-    else
-      cell(CellType::tetra, {t[0], t[2], t[1], t[3]}, from);
+  void cell(const Oriented& o, const ColumnCell& from) {
+    mesh_.add_cell(o.type, o.ids);
+    count(o.type, from);
   }
   [[nodiscard]] double z(std::int64_t id) const { return mesh_.points[static_cast<std::size_t>(id) * 3 + 2]; }
-  std::int64_t centre(const ColumnCell& c) {
-    Vec3 p{0, 0, 0};
+  [[nodiscard]] Vec3 point(std::int64_t id) const {
+    const auto o = static_cast<std::size_t>(id) * 3;
+    return {mesh_.points[o], mesh_.points[o + 1], mesh_.points[o + 2]};
+  }
+  // A piece of a cell cut from one apex: a tetrahedron's or a pyramid's base, its right-hand
+  // normal pointing into the cell (so that a piece on the wrong side of its base shows up).
+  struct Piece {
+    CellType type;
+    std::array<std::int64_t, 4> base;
+  };
+  // The pieces joined to one new apex: the centre of the cell's corners, or, where a piece
+  // would be inverted from there, the deepest point of the cell's kernel. A column beside a
+  // dipping fault can be so sheared that its centre sees a face from behind. Moving the apex
+  // of valid cells too was tried: the worst piece of a cut cell is a thin fan tetrahedron the
+  // apex barely changes, and its pyramids paid (modelA2's worst pyramid 0.0235 -> 0.0125 at
+  // the deepest point, 3e-5 by a compass search on the worst piece).
+  void star(const ColumnCell& c, const std::vector<Piece>& pieces) {
+    Vec3 o{0, 0, 0};
     for (int k = 0; k < c.corners; ++k)
       for (const std::int64_t id : {c.up[k], c.down[k]})
-        for (int d = 0; d < 3; ++d) p[d] += mesh_.points[static_cast<std::size_t>(id) * 3 + d] / (2.0 * c.corners);
-    const auto id = static_cast<std::int64_t>(mesh_.point_count());
-    mesh_.add_point(p);
-    return id;
+        for (int d = 0; d < 3; ++d) o[d] += point(id)[d] / (2.0 * c.corners);
+    auto worst = [&](const Vec3& apex) {
+      double w = 2;
+      std::array<Vec3, 5> p{};
+      for (const Piece& piece : pieces) {
+        const int base = piece.type == CellType::pyramid ? 4 : 3;
+        for (int k = 0; k < base; ++k) p[static_cast<std::size_t>(k)] = point(piece.base[static_cast<std::size_t>(k)]);
+        p[static_cast<std::size_t>(base)] = apex;
+        w = std::min(w,
+                     scaled_jacobian(piece.type, std::span<const Vec3>(p.data(), static_cast<std::size_t>(base) + 1)));
+      }
+      return w;
+    };
+    if (!(worst(o) > 0)) {
+      std::vector<HalfSpace> sides;
+      for (const Piece& piece : pieces) {
+        const auto& b = piece.base;
+        if (piece.type == CellType::tetra) {
+          sides.push_back(inner_side(point(b[0]), point(b[1]), point(b[2])));
+        } else {
+          for (std::size_t k = 0; k < 4; ++k)
+            sides.push_back(inner_side(point(b[k]), point(b[(k + 1) % 4]), point(b[(k + 3) % 4])));
+        }
+      }
+      double size = 0;
+      for (int k = 0; k < c.corners; ++k) {
+        const Vec3 a = point(c.up[k]), b = point(c.down[k]);
+        size += std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]) / c.corners;
+      }
+      if (const Vec3 x = deepest_point(sides, o, size); worst(x) > worst(o)) o = x;
+    }
+    const auto apex = static_cast<std::int64_t>(mesh_.point_count());
+    mesh_.add_point(o);
+    for (const Piece& piece : pieces) {
+      const auto& b = piece.base;
+      if (piece.type == CellType::pyramid)
+        cell(CellType::pyramid, {b[0], b[1], b[2], b[3], apex}, c);
+      else
+        cell(CellType::tetra, {b[0], b[1], b[2], apex}, c);
+    }
   }
   void finish() {
     mesh_.cell_data.push_back(std::move(layer_));
@@ -218,24 +273,28 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       auto cut = [&](const Face& f) { return f.size == 4 && split_faces.count(face_key(f.f)) != 0; };
       if (std::any_of(faces.begin(), faces.begin() + count, cut)) {
         ++out.report.split_cells;
-        const std::int64_t o = out.centre(c);
+        std::vector<Emitter::Piece> pieces;
         for (std::size_t k = 0; k < count; ++k) {
           const Face& face = faces[k];
           const auto& f = face.f;
           const std::int32_t tag = face.tag;
+          const bool inward = k == 0;  // the bottom face; the others are listed outward
           if (cut(face)) {
             for (const auto& t : split_quad(f)) {
-              out.tetra({t[0], t[1], t[2], o}, c);
+              pieces.push_back(
+                  {CellType::tetra, inward ? std::array{t[0], t[1], t[2], t[0]} : std::array{t[0], t[2], t[1], t[0]}});
               out.face({t[0], t[1], t[2]}, tag);
             }
           } else if (face.size == 4) {
-            out.pyramid(f, o, c);
+            pieces.push_back({CellType::pyramid, inward ? f : std::array{f[0], f[3], f[2], f[1]}});
             out.face({f[0], f[1], f[2], f[3]}, tag);
           } else {
-            out.tetra({f[0], f[1], f[2], o}, c);
+            pieces.push_back(
+                {CellType::tetra, inward ? std::array{f[0], f[1], f[2], f[0]} : std::array{f[0], f[2], f[1], f[0]}});
             out.face({f[0], f[1], f[2]}, tag);
           }
         }
+        out.star(c, pieces);
         continue;
       }
     }
@@ -280,6 +339,8 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     }
     for (int k = 0; k < m; ++k)
       if (k != a && k != b && !hang[k].empty()) clean = false;
+    std::vector<std::array<std::int64_t, 3>> ta, tb;
+    std::vector<Emitter::Oriented> extruded;
     if (clean) {
       auto fan = [&](int pillar, int inner) {
         std::vector<std::int64_t> chain{d[pillar]};
@@ -290,15 +351,23 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
         for (std::size_t q = 0; q + 1 < chain.size(); ++q) triangles.push_back({d[inner], chain[q], chain[q + 1]});
         return triangles;
       };
-      const auto ta = fan(a, dd);
-      const auto tb = fan(b, cc);
+      ta = fan(a, dd);
+      tb = fan(b, cc);
       for (std::size_t q = 0; q < ta.size(); ++q) {
         if (m == 4)
-          out.wedge(ta[q], tb[q], c);
+          extruded.push_back(out.orient(CellType::wedge, {ta[q][0], ta[q][1], ta[q][2], tb[q][0], tb[q][1], tb[q][2]}));
         else if (q + 1 < ta.size())
-          out.pyramid({ta[q][1], ta[q][2], tb[q][2], tb[q][1]}, d[cc], c);
+          extruded.push_back(out.orient(CellType::pyramid, {ta[q][1], ta[q][2], tb[q][2], tb[q][1], d[cc]}));
         else
-          out.tetra({d[cc], u[cc], u[a], u[b]}, c);
+          extruded.push_back(out.orient(CellType::tetra, {d[cc], u[cc], u[a], u[b]}));
+      }
+      // Sheared far enough (a column beside a dipping fault), an extruded piece inverts: the
+      // cell is then cut from one apex instead, which meets its neighbours' faces the same way.
+      clean = std::all_of(extruded.begin(), extruded.end(), [](const auto& p) { return p.quality > 0; });
+    }
+    if (clean) {
+      for (std::size_t q = 0; q < ta.size(); ++q) {
+        out.cell(extruded[q], c);
         out.face({ta[q][0], ta[q][1], ta[q][2]}, c.side_tag[dd]);
         out.face({tb[q][0], tb[q][1], tb[q][2]}, c.side_tag[b]);
         if (q + 1 < ta.size()) {  // the fault sub-quad under this piece
@@ -316,16 +385,16 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       }
       continue;
     }
-    // Otherwise cut from the centre: faces seen from inside become the bases.
-    const std::int64_t o = out.centre(c);
+    // Otherwise cut from one apex: faces seen from inside become the bases.
+    std::vector<Emitter::Piece> pieces;
     if (m == 4) {
-      out.cell(CellType::pyramid, {d[0], d[1], d[2], d[3], o}, c);
-      out.cell(CellType::pyramid, {u[0], u[3], u[2], u[1], o}, c);
+      pieces.push_back({CellType::pyramid, {d[0], d[1], d[2], d[3]}});
+      pieces.push_back({CellType::pyramid, {u[0], u[3], u[2], u[1]}});
       out.face({d[0], d[1], d[2], d[3]}, below);
       out.face({u[0], u[1], u[2], u[3]}, above);
     } else {
-      out.cell(CellType::tetra, {d[0], d[1], d[2], o}, c);
-      out.cell(CellType::tetra, {u[0], u[2], u[1], o}, c);
+      pieces.push_back({CellType::tetra, {d[0], d[1], d[2], d[0]}});
+      pieces.push_back({CellType::tetra, {u[0], u[2], u[1], u[0]}});
       out.face({d[0], d[1], d[2]}, below);
       out.face({u[0], u[1], u[2]}, above);
     }
@@ -333,19 +402,19 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       const int f = (e + 1) % m;
       const auto& ha = hang[e];  // on corner e's pillar, top first
       const auto& hb = hang[f];
-      if (c.side_fault[e] >= 0) {  // the fault: the pieces between consecutive rungs
+      if (c.side_fault[e] >= 0) {  // the fault: the pieces between consecutive rungs, listed outward
         for (const auto& piece : fault_pieces(c, e)) {
           if (piece.size() == 4) {
-            out.pyramid({piece[0], piece[1], piece[2], piece[3]}, o, c);
+            pieces.push_back({CellType::pyramid, {piece[0], piece[3], piece[2], piece[1]}});
             out.face({piece[0], piece[1], piece[2], piece[3]}, c.side_tag[e]);
           } else {
-            out.tetra({piece[0], piece[1], piece[2], o}, c);
+            pieces.push_back({CellType::tetra, {piece[0], piece[2], piece[1], piece[0]}});
             out.face({piece[0], piece[1], piece[2]}, c.side_tag[e]);
           }
           ++out.report.fault_faces;
         }
       } else if (ha.empty() && hb.empty()) {
-        out.cell(CellType::pyramid, {d[e], u[e], u[f], d[f], o}, c);
+        pieces.push_back({CellType::pyramid, {d[e], u[e], u[f], d[f]}});
         out.face({d[e], d[f], u[f], u[e]}, c.side_tag[e]);
       } else if (!ha.empty() && !hb.empty()) {
         throw std::invalid_argument("layer " + std::to_string(c.layer + 1) +
@@ -365,11 +434,12 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
           poly.push_back(u[e]);
         }
         for (std::size_t q = 1; q + 1 < poly.size(); ++q) {
-          out.cell(CellType::tetra, {poly[0], poly[q + 1], poly[q], o}, c);
+          pieces.push_back({CellType::tetra, {poly[0], poly[q + 1], poly[q], poly[0]}});
           out.face({poly[0], poly[q], poly[q + 1]}, c.side_tag[e]);
         }
       }
     }
+    out.star(c, pieces);
   }
   out.finish();
   return out.report;

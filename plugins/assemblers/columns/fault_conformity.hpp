@@ -3,7 +3,7 @@
 // split nodes' vertical lines), each side with its own horizons' lips, offset
 // by the throw. On a pillar, every side's points sorted by height give one
 // sequence; a cell whose own vertical edge has foreign points strictly inside
-// it is cut from its centre: a pyramid on each intact quad face, and on each
+// it is cut from one apex (cell_kernel.hpp): a pyramid on each intact quad face, and on each
 // face with foreign points either quads between consecutive pillar points
 // (a fault face: the same quads the other side makes) or a fan of triangles
 // from the corner opposite the foreign points (a face shared with a

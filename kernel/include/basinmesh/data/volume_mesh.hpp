@@ -5,6 +5,7 @@
 #include <basinmesh/data/data.hpp>
 #include <basinmesh/data/geometry.hpp>
 
+#include <span>
 #include <string>
 
 namespace basinmesh {
@@ -35,7 +36,10 @@ class BASINMESH_API VolumeMesh : public DataOf<VolumeMesh> {
   [[nodiscard]] std::size_t cell_count() const { return cell_types.size(); }
   void add_point(const Vec3& p) { points.insert(points.end(), p.begin(), p.end()); }
   // Appends a cell; nodes must number node_count(type).
-  void add_cell(CellType type, std::initializer_list<std::int64_t> nodes);
+  void add_cell(CellType type, std::initializer_list<std::int64_t> nodes) {
+    add_cell(type, std::span<const std::int64_t>(nodes.begin(), nodes.size()));
+  }
+  void add_cell(CellType type, std::span<const std::int64_t> nodes);
   [[nodiscard]] const NamedArray* find_cell_data(std::string_view name) const;
 };
 
