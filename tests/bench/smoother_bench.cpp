@@ -55,6 +55,16 @@ void smooth(benchmark::State& state, Weights weights, Solver solver, std::uint32
   settings.solver = solver;
   SmoothReport report;
   double elapsed = 0;
+  // Timed as the stage runs every horizon after a thread's first, whose pages are taken again
+  // (LargeBlockReuse); the first solve, on fresh pages, is counted apart.
+  const LargeBlockReuse reuse;
+  {
+    const auto start = std::chrono::steady_clock::now();
+    GridField x = solve_system(system, settings, report);
+    state.counters["first_solve_ms"] =
+        1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    benchmark::DoNotOptimize(x.data());
+  }
   for (auto _ : state) {
     report = {};
     const auto start = std::chrono::steady_clock::now();

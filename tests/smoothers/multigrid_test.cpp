@@ -129,5 +129,40 @@ TEST(Multigrid, StartAtTheSolutionTakesNoIteration) {
   EXPECT_EQ(mg.report.iterations, 0U);
 }
 
+TEST(Multigrid, SameBytesOnReusedPages) {
+  // A solve on pages a previous solve freed (LargeBlockReuse, as the stage runs horizon after
+  // horizon) gives the bytes of a solve on fresh pages. A grid this thin coarsens to a level
+  // with every node fixed (that crashed the coarsest solve once).
+  const GridStack grids = testing::jittered_grid(1100, 4);  // fields of 8.8 MB: large blocks
+  const HorizonSystem system = horizon_system(grids, grids.horizons[0], SmoothSettings{});
+  const Solved fresh = solve(system, Solver::multigrid, Weights::cotangent);
+  EXPECT_EQ(fresh.report.fallbacks, 0U);
+  EXPECT_LE(fresh.report.residual, 1e-8);
+  const LargeBlockReuse reuse;
+  solve(system, Solver::multigrid, Weights::cotangent);
+  const Solved reused = solve(system, Solver::multigrid, Weights::cotangent);
+  ASSERT_EQ(fresh.x.size(), reused.x.size());
+  EXPECT_EQ(std::memcmp(fresh.x.data(), reused.x.data(), fresh.x.size() * sizeof(Pair)), 0);
+}
+
+TEST(LargeBlockReuse, KeepsFreedBlocksOnlyWhileAlive) {
+  constexpr std::size_t kBytes = std::size_t{9} << 20U;
+  void* kept = nullptr;
+  {
+    const LargeBlockReuse reuse;
+    kept = allocate_large(kBytes);
+    free_large(kept, kBytes);
+    void* again = allocate_large(kBytes);
+    EXPECT_EQ(again, kept);  // the same block handed out again
+    void* other = allocate_large(2 * kBytes);
+    EXPECT_NE(other, kept);  // another size gets its own
+    free_large(other, 2 * kBytes);
+    free_large(again, kBytes);
+  }
+  // Without a reuse scope every block goes back (valgrind and the sanitizers see no leak).
+  void* p = allocate_large(kBytes);
+  free_large(p, kBytes);
+}
+
 }  // namespace
 }  // namespace basinmesh::smoothing

@@ -3,24 +3,88 @@
 #include <sys/mman.h>
 
 #include <cstdlib>
+#include <mutex>
 #include <new>
+#include <utility>
 
 namespace basinmesh::smoothing {
 
+namespace {
+
+constexpr std::size_t kHuge = std::size_t{2} << 20U;
+constexpr std::size_t kKeptAtMost = std::size_t{1} << 30U;
+
+std::size_t rounded(std::size_t bytes) { return (bytes + kHuge - 1) / kHuge * kHuge; }
+bool large(std::size_t bytes) { return bytes >= 2 * kHuge; }
+
+struct KeptBlocks {
+  std::mutex lock;
+  int users = 0;
+  std::size_t bytes = 0;
+  std::vector<std::pair<std::size_t, void*>> blocks;  // rounded size, block
+};
+KeptBlocks& kept() {
+  static KeptBlocks k;
+  return k;
+}
+
+}  // namespace
+
 void* allocate_large(std::size_t bytes) {
-  constexpr std::size_t kHuge = std::size_t{2} << 20U;
-  void* p = nullptr;
-  if (bytes >= 2 * kHuge) {
-    p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) / kHuge * kHuge);
-    if (p) madvise(p, (bytes + kHuge - 1) / kHuge * kHuge, MADV_HUGEPAGE);  // a hint: fine if refused
-  } else {
-    p = std::malloc(bytes > 0 ? bytes : 1);
+  if (!large(bytes)) {
+    void* p = std::malloc(bytes > 0 ? bytes : 1);
+    if (!p) throw std::bad_alloc();
+    return p;
   }
+  const std::size_t size = rounded(bytes);
+  {
+    KeptBlocks& k = kept();
+    const std::lock_guard guard(k.lock);
+    for (auto it = k.blocks.begin(); it != k.blocks.end(); ++it)
+      if (it->first == size) {
+        void* p = it->second;
+        k.bytes -= size;
+        k.blocks.erase(it);
+        return p;
+      }
+  }
+  void* p = std::aligned_alloc(kHuge, size);
   if (!p) throw std::bad_alloc();
+  madvise(p, size, MADV_HUGEPAGE);  // a hint: fine if refused
   return p;
 }
 
-void free_large(void* p) noexcept { std::free(p); }
+void free_large(void* p, std::size_t bytes) noexcept {
+  if (large(bytes)) {
+    KeptBlocks& k = kept();
+    const std::lock_guard guard(k.lock);
+    if (k.users > 0 && k.bytes + rounded(bytes) <= kKeptAtMost) {
+      try {
+        k.blocks.emplace_back(rounded(bytes), p);
+        k.bytes += rounded(bytes);
+        return;
+      } catch (...) {  // no room to note it: free it
+      }
+    }
+  }
+  std::free(p);
+}
+
+LargeBlockReuse::LargeBlockReuse() {
+  KeptBlocks& k = kept();
+  const std::lock_guard guard(k.lock);
+  ++k.users;
+}
+
+LargeBlockReuse::~LargeBlockReuse() {
+  KeptBlocks& k = kept();
+  const std::lock_guard guard(k.lock);
+  if (--k.users > 0) return;
+  for (const auto& [size, p] : k.blocks) std::free(p);
+  k.blocks.clear();
+  k.bytes = 0;
+}
+
 namespace {
 
 // (A x without the centre) at node v, for both columns. The west neighbour comes last: in a

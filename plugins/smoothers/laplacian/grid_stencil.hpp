@@ -15,7 +15,19 @@ namespace basinmesh::smoothing {
 // grid are new in every solve, and on 4 KiB pages their first touch costs a page fault every
 // 4 KiB, which on a virtual machine took longer than the whole multigrid iteration.
 void* allocate_large(std::size_t bytes);
-void free_large(void* p) noexcept;
+void free_large(void* p, std::size_t bytes) noexcept;
+
+// While one of these lives, large blocks that are freed are kept (up to 1 GiB in all) and handed
+// out again to an allocation of the same size: a stage that solves horizon after horizon takes
+// its pages from the kernel once per thread. The kernel gives every new page zeroed, which was a
+// fifth of a 1000 x 1000 solve. The last one to go frees what is kept.
+class LargeBlockReuse {
+ public:
+  LargeBlockReuse();
+  ~LargeBlockReuse();
+  LargeBlockReuse(const LargeBlockReuse&) = delete;
+  LargeBlockReuse& operator=(const LargeBlockReuse&) = delete;
+};
 
 template <class T>
 struct LargePageAllocator {
@@ -24,7 +36,7 @@ struct LargePageAllocator {
   template <class U>
   explicit LargePageAllocator(const LargePageAllocator<U>& /*other*/) {}
   T* allocate(std::size_t n) { return static_cast<T*>(allocate_large(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t /*n*/) noexcept { free_large(p); }
+  void deallocate(T* p, std::size_t n) noexcept { free_large(p, n * sizeof(T)); }
   friend bool operator==(const LargePageAllocator&, const LargePageAllocator&) { return true; }
 };
 template <class T>

@@ -71,6 +71,7 @@ GridStack smooth_laplacian(const GridStack& grids, const SmoothSettings& setting
   GridStack out = grids;
   const std::size_t nh = out.horizons.size();
   std::vector<SmoothReport> reports(nh);
+  const LargeBlockReuse reuse;  // each thread's horizons after its first take the pages it freed
   parallel_horizons(nh, settings.threads, [&](std::size_t h) {
     HorizonSmoother smoother(out, grids.unfolded->horizons[h], settings);
     reports[h] = smoother.run(out.horizons[h]);

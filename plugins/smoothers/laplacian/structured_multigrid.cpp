@@ -286,11 +286,12 @@ struct StructuredMultigrid::Hierarchy {
   void cycle(std::size_t l, const GridField& b, GridField& x) {
     Level& level = levels[l];
     if (l + 1 == levels.size()) {
+      std::fill(x.begin(), x.end(), Pair{0, 0});
+      if (unknowns.empty()) return;  // a thin grid's coarsest level may have every node fixed
       Eigen::MatrixXd rhs(static_cast<Eigen::Index>(unknowns.size()), 2);
       for (std::size_t u = 0; u < unknowns.size(); ++u)
         for (int c = 0; c < 2; ++c) rhs(static_cast<Eigen::Index>(u), c) = b[unknowns[u]][c];
       const Eigen::MatrixXd solution = coarsest.solve(rhs);
-      std::fill(x.begin(), x.end(), Pair{0, 0});
       for (std::size_t u = 0; u < unknowns.size(); ++u)
         for (int c = 0; c < 2; ++c) x[unknowns[u]][c] = solution(static_cast<Eigen::Index>(u), c);
       return;
@@ -345,7 +346,7 @@ StructuredMultigrid::StructuredMultigrid(const GridStencil& fine) : h_(std::make
       if (m >= 0) dense(u, m) += current.a[v][1 + d];
     }
   }
-  h_->coarsest.compute(dense);
+  if (n > 0) h_->coarsest.compute(dense);  // Eigen's decomposition of an empty matrix crashes
 }
 
 StructuredMultigrid::~StructuredMultigrid() = default;
