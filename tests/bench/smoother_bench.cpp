@@ -91,6 +91,18 @@ void BM_Sweep(benchmark::State& state) {
 }
 BENCHMARK(BM_Sweep)->Arg(1000)->Unit(benchmark::kMillisecond);
 
+// The multigrid's set-up alone (prolongation weights, Galerkin coarse operators, the coarsest
+// level's decomposition): the part of BM_Smooth/.../multigrid that does not iterate.
+void BM_MultigridSetup(benchmark::State& state) {
+  const HorizonSystem& s = problem(static_cast<std::uint32_t>(state.range(0)), Weights::cotangent).system;
+  const LargeBlockReuse reuse;
+  for (auto _ : state) {
+    StructuredMultigrid mg(s.stencil);
+    benchmark::DoNotOptimize(mg.levels());
+  }
+}
+BENCHMARK(BM_MultigridSetup)->Arg(1000)->Unit(benchmark::kMillisecond);
+
 // The paper's method as the stage runs it: Gauss-Seidel sweeps from the Coons grid until the
 // true relative residual is 1e-8 (checked every 10 sweeps).
 void BM_GaussSeidelToTolerance(benchmark::State& state) {

@@ -417,6 +417,22 @@ class FaultBands(unittest.TestCase):
                 self.assertEqual(out.read_bytes(), again.read_bytes())
         self.assertGreater(fractions["shared"], fractions["per_horizon"])
 
+    def test_bands_model_a2_coarse_and_fine_grids(self):
+        """The paper's placement on modelA2 away from the default resolution. At 40 and 50 cells a
+        side two faces of one band cell carried pyramids whose apexes crossed (or an apex crossed
+        the fault): TetGen was given a surface that intersects itself and failed. At 150 TetGen
+        1.5.0 asserts in its boundary recovery on a part and on one of its layers, with its default
+        coplanarity tolerance; with a tight one (-T1e-12) it fills the part whole."""
+        for cells, tightened in (("[40,40]", False), ("[50,50]", False), ("[150,150]", True)):
+            out = self.tmp / f"a2-{cells[1:-1].replace(',', 'x')}.vtu"
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(out), "--set",
+                                "match.placement=per_horizon", "--set", f"grid.cells={cells}"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual("filled again with a tight coplanarity tolerance" in r.stderr, tightened, cells)
+            report = self.check(out, BOX_VOLUME, 1e-3)
+            self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.95, cells)
+
     def test_bands_orthogonality_optimizer(self):
         """optimizers.orthogonality (seed 001's steepest descent with the Armijo rule) between map and
         assemble: the columns' tilt falls, the corners' does not rise, the mesh stays valid and

@@ -49,12 +49,10 @@ void check_walls_agree(const GridStack& grids) {
 
 // The bands' tetrahedra, each region labelled (layer, block) by the horizon face above it, and
 // the tagged faces the bands own. Returns how many tetrahedra; orphans: how many had no region;
-// parts_by_layer: how many parts TetGen failed on and filled layer by layer.
+// fill_report: how TetGen's failures on parts were got round.
 std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings, VolumeMesh& mesh, std::size_t& orphans,
-                       std::size_t& parts_by_layer) {
-  FillReport fill_report;
+                       FillReport& fill_report) {
   const FillResult fill = fill_with_tetgen(mesh, surface.facets, settings, fill_report);
-  parts_by_layer = fill_report.parts_by_layer;
   mesh.points.insert(mesh.points.end(), fill.new_points.begin(), fill.new_points.end());
   auto point = [&](std::int64_t id) {
     const auto o = static_cast<std::size_t>(id) * 3;
@@ -295,8 +293,12 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   report.largest_weld = weld.largest_move;
   const BandSurface surface = banded ? band_surface(grids, index, lips, bands, halved, mesh) : BandSurface{};
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
-  if (banded)
-    report.band_tetrahedra = fill_bands(surface, settings.fill, mesh, report.band_orphans, report.band_parts_by_layer);
+  if (banded) {
+    FillReport fill;
+    report.band_tetrahedra = fill_bands(surface, settings.fill, mesh, report.band_orphans, fill);
+    report.band_parts_by_layer = fill.parts_by_layer;
+    report.band_parts_tightened = fill.parts_tightened;
+  }
   remove_unused_points(mesh);
   report.hexahedra = conformity.hexahedra;
   report.wedges = conformity.wedges;

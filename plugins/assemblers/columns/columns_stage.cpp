@@ -26,9 +26,11 @@ class ColumnAssembler final : public Stage {
             "an inverted cell. Where the fault walls move between horizons (matchers.nearest placement: "
             "per_horizon) the columns stay vertical and a fault crosses columns inside a layer: those columns, "
             "and the ones touching a lip, form the layer's fault band, filled with tetrahedra by TetGen (run as "
-            "a separate process, -pYA) inside the horizon faces, a pyramid on every face a neighbouring cell "
-            "shares with the band (the cell stays a hexahedron; where the pyramid would be poor the cell is cut "
-            "from its centre instead), the box sides and the fault rebuilt from every lip of "
+            "a separate process, -pYA; a part it fails on again with a tight coplanarity tolerance, then layer by "
+            "layer) inside the horizon faces, a pyramid on every face a neighbouring cell "
+            "shares with the band (the cell stays a hexahedron; where the pyramid would be poor or cross the fault "
+            "or another pyramid the cell is cut from its centre instead), the box sides and the fault rebuilt from "
+            "every lip of "
             "every horizon, so both sides meet the same fault triangles. Faults there must cross every horizon "
             "from border to border.")
         .input<GridStack>("grids", "grids mapped to 3D")
@@ -66,6 +68,10 @@ class ColumnAssembler final : public Stage {
              (report.band_tetrahedra > 0
                   ? "; " + std::to_string(report.band_tetrahedra) + " tetrahedra in fault bands, " +
                         std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour" +
+                        (report.band_parts_tightened > 0
+                             ? ", " + std::to_string(report.band_parts_tightened) +
+                                   " parts TetGen failed on filled again with a tight coplanarity tolerance"
+                             : std::string()) +
                         (report.band_parts_by_layer > 0 ? ", " + std::to_string(report.band_parts_by_layer) +
                                                               " parts TetGen failed on filled again layer by layer"
                                                         : std::string())

@@ -1,5 +1,7 @@
 #include "fault_bands.hpp"
 
+#include "triangle_obstacles.hpp"
+
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include <limits>
@@ -205,14 +207,18 @@ class Surface {
   }
   // The layers of the facets added from now on (BandFacet::layers).
   void in_layers(std::int32_t a, std::int32_t b = -1) { layers_ = {a, b}; }
+  [[nodiscard]] std::array<std::int32_t, 2> layers() const { return layers_; }
+  // What the pyramids of add_shared_quad must not cross.
+  void avoid(TriangleObstacles obstacles) { obstacles_ = std::move(obstacles); }
   // A quad as two triangles (cut along the diagonal split_quad gives).
   void add_quad(const std::array<std::int64_t, 4>& q, std::int32_t tag, bool emit, std::int32_t horizon = -1,
                 std::int32_t block = -1) {
     for (const auto& t : split_quad(q)) add({t[0], t[1], t[2]}, tag, emit, horizon, block);
   }
   // A quad face of a column cell: a pyramid on it inside the band (apex `depth` from its centre
-  // towards `inside`), whose four triangles the fill meets; where that pyramid would be poor, the
-  // column cell is cut from its centre instead and the fill meets the quad's two triangles.
+  // towards `inside`), whose four triangles the fill meets; where that pyramid would be poor or
+  // cross the fault, the column cell is cut from its centre instead and the fill meets the
+  // quad's two triangles.
   // `tag`: the face's own tag, written by the bands when `emit`; `horizon`: see BandFacet.
   void add_shared_quad(const std::array<std::int64_t, 4>& q, const Vec3& inside, double depth, std::int32_t layer,
                        std::int32_t block, std::int32_t tag, bool emit, std::int32_t horizon = -1) {
@@ -229,7 +235,7 @@ class Surface {
       std::swap(base[1], base[3]);
       std::swap(p[1], p[3]);
     }
-    if (!(length > 0) || !(scaled_jacobian(CellType::pyramid, p) > kPoorPyramid)) {
+    if (!(length > 0) || !(scaled_jacobian(CellType::pyramid, p) > kPoorPyramid) || obstacles_.crossed_by(base, apex)) {
       add_quad(q, tag, emit, horizon, block);
       out_.split_faces.insert(face_key(q));
       return;
@@ -237,7 +243,10 @@ class Surface {
     const auto id = static_cast<std::int64_t>(mesh_.point_count());
     mesh_.add_point(apex);
     out_.pyramids.push_back({{base[0], base[1], base[2], base[3], id}, layer, block});
-    for (int k = 0; k < 4; ++k) add({base[k], base[(k + 1) % 4], id}, -1, false);
+    for (int k = 0; k < 4; ++k) {
+      add({base[k], base[(k + 1) % 4], id}, -1, false);
+      obstacles_.add({base[k], base[(k + 1) % 4], id});
+    }
     if (emit && tag >= 0) out_.quad_faces.push_back({q, tag});
   }
 
@@ -246,6 +255,7 @@ class Surface {
   VolumeMesh& mesh_;
   BandSurface& out_;
   std::array<std::int32_t, 2> layers_{-1, -1};
+  TriangleObstacles obstacles_;
 };
 
 }  // namespace
@@ -335,6 +345,111 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
   double extent = 0;
   for (const double v : mesh.points) extent = std::max(extent, std::abs(v));
   const double tolerance = 1e-7 * extent;
+
+  // The fault: every lip (both sides, every horizon) sorted down the fault, zipped pairwise;
+  // found first, so that the pyramids on the faces shared with the column cells avoid it.
+  std::vector<std::pair<std::vector<std::int64_t>, std::array<std::int32_t, 2>>> fault;  // triangle, layers
+  std::vector<std::int32_t> fault_of;                                                    // each triangle's fault
+  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;            // lip end -> (trace, position)
+  std::vector<std::vector<std::int64_t>> traces;                                         // per fault, per end
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto& fault_lips = lips[f];
+    const Vec3 a = surface.point(fault_lips[0].point[0].front()), b = surface.point(fault_lips[0].point[0].back());
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    auto s_of = [&](const Vec3& p) { return ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / length; };
+    // z of a lip at strike position s, interpolated (s increases along every lip: checked).
+    auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
+      inside = false;
+      for (std::size_t t = 0; t + 1 < lip.size(); ++t) {
+        const Vec3 p = surface.point(lip[t]), q = surface.point(lip[t + 1]);
+        const double sp = s_of(p), sq = s_of(q);
+        if (s < sp || s > sq || sq <= sp) continue;
+        inside = true;
+        return p[2] + (q[2] - p[2]) * (s - sp) / (sq - sp);
+      }
+      return 0.0;
+    };
+    // Matched nodes may step back a little along the strike; half a grid step is the limit.
+    for (std::size_t h = 0; h < nh; ++h)
+      for (const auto& lip : fault_lips[h].point) {
+        const double step =
+            (s_of(surface.point(lip.back())) - s_of(surface.point(lip.front()))) / static_cast<double>(lip.size() - 1);
+        for (std::size_t t = 0; t + 1 < lip.size(); ++t)
+          if (s_of(surface.point(lip[t + 1])) < s_of(surface.point(lip[t])) - 0.5 * step)
+            throw std::invalid_argument(where(grids, h, static_cast<std::int16_t>(f)) +
+                                        ": its trace turns back along the strike, not supported in fault bands yet");
+      }
+    // P above Q where they overlap along the strike; lips that cross are refused.
+    auto above = [&](const std::vector<std::int64_t>& p, const std::vector<std::int64_t>& q) {
+      int up = 0, down = 0;
+      for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1}, std::tuple{&q, &p, -1}})
+        for (const auto v : *x) {
+          bool inside = false;
+          const Vec3 pv = surface.point(v);
+          const double z = z_at(*y, s_of(pv), inside);
+          if (!inside) continue;
+          const double d = sign * (pv[2] - z);
+          up += d > tolerance;
+          down += d < -tolerance;
+        }
+      if (up > 0 && down > 0) {
+        char buffer[160];
+        std::snprintf(buffer, sizeof buffer, ": two of its lips cross (%d points above, %d below)", up, down);
+        throw std::invalid_argument(
+            "fault " + grids.model->faults[f].name + buffer +
+            " (the throw changes by more than a layer along the fault); fault bands need lips that keep "
+            "their order, not supported yet");
+      }
+      return down == 0;
+    };
+    std::vector<std::pair<std::size_t, int>> order;  // (horizon, side) from the top of the fault down
+    std::size_t l = 0, r = 0;
+    while (l < nh || r < nh) {
+      if (r == nh || (l < nh && above(fault_lips[l].point[0], fault_lips[r].point[1])))
+        order.emplace_back(l++, 0);
+      else
+        order.emplace_back(r++, 1);
+    }
+    std::array<std::int32_t, 2> side_layer{-1, -1};  // going down: below a lip of horizon h, layer h
+    for (std::size_t m = 0; m + 1 < order.size(); ++m) {
+      const auto [lip_horizon, lip_side] = order[m];
+      side_layer[lip_side] = lip_horizon + 1 < nh ? static_cast<std::int32_t>(lip_horizon) : -1;
+      const std::array<std::int32_t, 2> layers{side_layer[0], side_layer[1] != side_layer[0] ? side_layer[1] : -1};
+      const auto& p = fault_lips[order[m].first].point[order[m].second];
+      const auto& q = fault_lips[order[m + 1].first].point[order[m + 1].second];
+      std::size_t x = 0, y = 0;
+      while (x + 1 < p.size() || y + 1 < q.size()) {
+        const bool advance_p =
+            y + 1 == q.size() || (x + 1 < p.size() && s_of(surface.point(p[x + 1])) <= s_of(surface.point(q[y + 1])));
+        if (advance_p) {
+          fault.push_back({{p[x], p[x + 1], q[y]}, layers});
+          ++x;
+        } else {
+          fault.push_back({{p[x], q[y + 1], q[y]}, layers});
+          ++y;
+        }
+        fault_of.push_back(static_cast<std::int32_t>(f));
+      }
+    }
+    for (const bool last : {false, true}) {
+      std::vector<std::int64_t> trace;
+      for (const auto& [h, s] : order) {
+        const auto& lip = fault_lips[h].point[s];
+        const std::int64_t v = last ? lip.back() : lip.front();
+        if (trace.empty() || trace.back() != v) trace.push_back(v);
+      }
+      for (std::size_t t = 0; t < trace.size(); ++t) trace_position.emplace(trace[t], std::pair{traces.size(), t});
+      traces.push_back(std::move(trace));
+    }
+  }
+
+  {
+    std::vector<std::array<std::int64_t, 3>> triangles;
+    for (const auto& [polygon, layers] : fault)
+      if (polygon[0] != polygon[1] && polygon[1] != polygon[2] && polygon[2] != polygon[0])
+        triangles.push_back({polygon[0], polygon[1], polygon[2]});
+    surface.avoid(TriangleObstacles(mesh, std::move(triangles)));
+  }
 
   // Horizon faces over the bands: the horizon's own diagonal wall cuts a quad, else the column
   // cells' halving; a band below labels the region under the face.
@@ -437,99 +552,13 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
         }
       }
 
-  // The fault: every lip (both sides, every horizon) sorted down the fault, zipped pairwise.
-  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;  // lip end -> (trace, position)
-  std::vector<std::vector<std::int64_t>> traces;                               // per fault, per end
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto& fault_lips = lips[f];
-    const Vec3 a = surface.point(fault_lips[0].point[0].front()), b = surface.point(fault_lips[0].point[0].back());
-    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
-    auto s_of = [&](const Vec3& p) { return ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / length; };
-    // z of a lip at strike position s, interpolated (s increases along every lip: checked).
-    auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
-      inside = false;
-      for (std::size_t t = 0; t + 1 < lip.size(); ++t) {
-        const Vec3 p = surface.point(lip[t]), q = surface.point(lip[t + 1]);
-        const double sp = s_of(p), sq = s_of(q);
-        if (s < sp || s > sq || sq <= sp) continue;
-        inside = true;
-        return p[2] + (q[2] - p[2]) * (s - sp) / (sq - sp);
-      }
-      return 0.0;
-    };
-    // Matched nodes may step back a little along the strike; half a grid step is the limit.
-    for (std::size_t h = 0; h < nh; ++h)
-      for (const auto& lip : fault_lips[h].point) {
-        const double step =
-            (s_of(surface.point(lip.back())) - s_of(surface.point(lip.front()))) / static_cast<double>(lip.size() - 1);
-        for (std::size_t t = 0; t + 1 < lip.size(); ++t)
-          if (s_of(surface.point(lip[t + 1])) < s_of(surface.point(lip[t])) - 0.5 * step)
-            throw std::invalid_argument(where(grids, h, static_cast<std::int16_t>(f)) +
-                                        ": its trace turns back along the strike, not supported in fault bands yet");
-      }
-    // P above Q where they overlap along the strike; lips that cross are refused.
-    auto above = [&](const std::vector<std::int64_t>& p, const std::vector<std::int64_t>& q) {
-      int up = 0, down = 0;
-      for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1}, std::tuple{&q, &p, -1}})
-        for (const auto v : *x) {
-          bool inside = false;
-          const Vec3 pv = surface.point(v);
-          const double z = z_at(*y, s_of(pv), inside);
-          if (!inside) continue;
-          const double d = sign * (pv[2] - z);
-          up += d > tolerance;
-          down += d < -tolerance;
-        }
-      if (up > 0 && down > 0) {
-        char buffer[160];
-        std::snprintf(buffer, sizeof buffer, ": two of its lips cross (%d points above, %d below)", up, down);
-        throw std::invalid_argument(
-            "fault " + grids.model->faults[f].name + buffer +
-            " (the throw changes by more than a layer along the fault); fault bands need lips that keep "
-            "their order, not supported yet");
-      }
-      return down == 0;
-    };
-    std::vector<std::pair<std::size_t, int>> order;  // (horizon, side) from the top of the fault down
-    std::size_t l = 0, r = 0;
-    while (l < nh || r < nh) {
-      if (r == nh || (l < nh && above(fault_lips[l].point[0], fault_lips[r].point[1])))
-        order.emplace_back(l++, 0);
-      else
-        order.emplace_back(r++, 1);
-    }
-    std::array<std::int32_t, 2> side_layer{-1, -1};  // going down: below a lip of horizon h, layer h
-    for (std::size_t m = 0; m + 1 < order.size(); ++m) {
-      const auto [lip_horizon, lip_side] = order[m];
-      side_layer[lip_side] = lip_horizon + 1 < nh ? static_cast<std::int32_t>(lip_horizon) : -1;
-      surface.in_layers(side_layer[0], side_layer[1] != side_layer[0] ? side_layer[1] : -1);
-      const auto& p = fault_lips[order[m].first].point[order[m].second];
-      const auto& q = fault_lips[order[m + 1].first].point[order[m + 1].second];
-      std::size_t x = 0, y = 0;
-      const auto before = out.facets.size();
-      while (x + 1 < p.size() || y + 1 < q.size()) {
-        const bool advance_p =
-            y + 1 == q.size() || (x + 1 < p.size() && s_of(surface.point(p[x + 1])) <= s_of(surface.point(q[y + 1])));
-        if (advance_p) {
-          surface.add({p[x], p[x + 1], q[y]}, static_cast<std::int32_t>(nh + f), true);
-          ++x;
-        } else {
-          surface.add({p[x], q[y + 1], q[y]}, static_cast<std::int32_t>(nh + f), true);
-          ++y;
-        }
-      }
-      out.fault_triangles += out.facets.size() - before;
-    }
-    for (const bool last : {false, true}) {
-      std::vector<std::int64_t> trace;
-      for (const auto& [h, s] : order) {
-        const auto& lip = fault_lips[h].point[s];
-        const std::int64_t v = last ? lip.back() : lip.front();
-        if (trace.empty() || trace.back() != v) trace.push_back(v);
-      }
-      for (std::size_t t = 0; t < trace.size(); ++t) trace_position.emplace(trace[t], std::pair{traces.size(), t});
-      traces.push_back(std::move(trace));
-    }
+  // The fault's triangles, added here (after the faces shared with the column cells, so that
+  // TetGen is given the facets in the same order as before they were found first).
+  for (std::size_t t = 0; t < fault.size(); ++t) {
+    surface.in_layers(fault[t].second[0], fault[t].second[1]);
+    const auto before = out.facets.size();
+    surface.add(fault[t].first, static_cast<std::int32_t>(nh) + fault_of[t], true);
+    out.fault_triangles += out.facets.size() - before;
   }
 
   // The box sides around the bands, layer by layer: between the two horizons' traces on the

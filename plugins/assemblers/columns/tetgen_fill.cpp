@@ -141,8 +141,13 @@ struct PartOutput {
   TetgenFaces faces;
 };
 
+// TetGen's coplanarity tolerance (-T) where its default (1e-8) fails: horizons are nearly
+// flat over kilometres, so neighbouring facets pass for coplanar, and TetGen 1.5.0 then fails
+// to recover the facets it merged (on modelA2 at 150 x 150 with the paper's placement).
+constexpr const char* kTightCoplanarity = "T1e-12";
+
 PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
-                     const FillSettings& settings, const fs::path& folder, const std::string& stem) {
+                     const FillSettings& settings, const fs::path& folder, const std::string& stem, bool tight) {
   PartOutput out;
   out.facets = part;
   // The part as a surface of its own points (ascending mesh id: TetGen keeps its input points
@@ -165,6 +170,7 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
   numbered.number_facets = true;
   write_tetgen_plc(surface, folder / (stem + ".poly"), numbered);
   std::string switches = "-pYAQ";
+  if (tight) switches += kTightCoplanarity;
   if (settings.radius_edge > 0) {
     char q[32];
     std::snprintf(q, sizeof q, "q%.6g", settings.radius_edge);
@@ -178,11 +184,12 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
   const auto face_file = folder / (stem + ".1.face");
   out.faces = parse_tetgen_faces(read_file(face_file), face_file, out.nodes);
   if (out.nodes.points.size() / 3 < out.ids.size())
-    throw std::invalid_argument("tetgen dropped points of the fault bands' surface (coincident points?)");
+    throw TetgenFailed(  // a facet it could not recover let its removal of the outside into the domain
+        "tetgen dropped points of the fault bands' surface (it removed part of the inside as outside)");
   for (std::size_t p = 0; p < out.ids.size(); ++p)
     for (std::size_t d = 0; d < 3; ++d)
       if (out.nodes.points[3 * p + d] != mesh.points[static_cast<std::size_t>(out.ids[p]) * 3 + d])
-        throw std::invalid_argument("tetgen moved a point of the fault bands' surface");
+        throw TetgenFailed("tetgen moved a point of the fault bands' surface");
   if (out.elements.cell_data.empty()) throw std::invalid_argument("tetgen gave the fault bands no region numbers");
   return out;
 }
@@ -205,21 +212,33 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
                             FillReport& report) {
   FillResult result;
   if (facets.empty()) return result;
-  // Each part meshed alone, side by side; a part TetGen fails on is meshed again layer by layer
-  // (smaller surfaces that share their horizon and fault facets, which -Y keeps as given, so the
-  // layers conform): TetGen 1.5.0's boundary recovery can assert on a part and succeed on every
-  // layer of it. Only a layer that fails too stops the fill.
+  // Each part meshed alone, side by side; a part TetGen fails on is meshed again with a tight
+  // coplanarity tolerance, and if that fails too, layer by layer (smaller surfaces that share
+  // their horizon and fault facets, which -Y keeps as given, so the layers conform; each layer
+  // with either tolerance): TetGen 1.5.0's boundary recovery can assert on a part and succeed on
+  // every layer of it. Only a layer that fails with both tolerances stops the fill.
   const auto parts = components(mesh, facets);
   const ScratchFolder folder;
   std::vector<std::vector<PartOutput>> outputs(parts.size());
   std::vector<std::exception_ptr> errors(parts.size());
   std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> retried{0};
+  std::atomic<std::size_t> retried{0}, tight{0};
+  // A surface meshed with TetGen's default tolerance, else with the tight one.
+  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool& tightened) {
+    try {
+      return mesh_part(mesh, facets, facets_of, settings, folder.path(), stem, false);
+    } catch (const TetgenFailed&) {
+      tightened = true;
+      return mesh_part(mesh, facets, facets_of, settings, folder.path(), stem + "_tight", true);
+    }
+  };
   auto work = [&] {
     for (std::size_t p; (p = next++) < parts.size();) {
       const std::string stem = "bands" + std::to_string(p);
+      bool tightened = false;
       try {
-        outputs[p].push_back(mesh_part(mesh, facets, parts[p], settings, folder.path(), stem));
+        outputs[p].push_back(mesh_either(parts[p], stem, tightened));
+        if (tightened) ++tight;
         continue;
       } catch (const TetgenFailed&) {
         const auto layers = by_layer(facets, parts[p]);
@@ -229,9 +248,10 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
         }
         ++retried;
         try {
-          for (std::size_t l = 0; l < layers.size(); ++l)
-            outputs[p].push_back(
-                mesh_part(mesh, facets, layers[l], settings, folder.path(), stem + "_layer" + std::to_string(l)));
+          for (std::size_t l = 0; l < layers.size(); ++l) {
+            bool ignored = false;
+            outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l), ignored));
+          }
         } catch (...) {
           errors[p] = std::current_exception();
         }
@@ -249,6 +269,7 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
     if (e) std::rethrow_exception(e);
   report.parts = parts.size();
   report.parts_by_layer = retried;
+  report.parts_tightened = tight;
 
   // The parts in order: their new points after the mesh's, their regions numbered apart.
   std::int64_t first_new = static_cast<std::int64_t>(mesh.point_count());
