@@ -6,5 +6,7 @@ basinmesh_add_python_test(cgm_models mesher/cgm_test.py -k modelA -k models)
 basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoothing)
 basinmesh_add_python_test(cgm_alignment mesher/cgm_test.py -k aligned)
 basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands)
-# The apex of a column cell cut from one point (the deepest point of its kernel).
-basinmesh_add_gtest(cell_kernel SOURCES cell_kernel_test.cpp LIBRARIES basinmesh_assembly_core)
+# The assembler's geometry: the apex of a column cell cut from one point (the deepest point of
+# its kernel), and what the bands' pyramids must not cross.
+basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp triangle_obstacles_test.cpp LIBRARIES
+                    basinmesh_assembly_core)
