@@ -429,7 +429,7 @@ class FaultBands(unittest.TestCase):
                                 "match.placement=per_horizon", "--set", f"grid.cells={cells}"],
                                capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertEqual("filled again with a tight coplanarity tolerance" in r.stderr, tightened, cells)
+            self.assertEqual("filled again with a tighter coplanarity tolerance" in r.stderr, tightened, cells)
             report = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.95, cells)
 

@@ -26,7 +26,7 @@ class ColumnAssembler final : public Stage {
             "an inverted cell. Where the fault walls move between horizons (matchers.nearest placement: "
             "per_horizon) the columns stay vertical and a fault crosses columns inside a layer: those columns, "
             "and the ones touching a lip, form the layer's fault band, filled with tetrahedra by TetGen (run as "
-            "a separate process, -pYA; a part it fails on again with a tight coplanarity tolerance, then layer by "
+            "a separate process, -pYA; a part it fails on again with tighter coplanarity tolerances, then layer by "
             "layer) inside the horizon faces, a pyramid on every face a neighbouring cell "
             "shares with the band (the cell stays a hexahedron; where the pyramid would be poor or cross the fault "
             "or another pyramid the cell is cut from its centre instead), the box sides and the fault rebuilt from "
@@ -70,7 +70,7 @@ class ColumnAssembler final : public Stage {
                         std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour" +
                         (report.band_parts_tightened > 0
                              ? ", " + std::to_string(report.band_parts_tightened) +
-                                   " parts TetGen failed on filled again with a tight coplanarity tolerance"
+                                   " parts TetGen failed on filled again with a tighter coplanarity tolerance"
                              : std::string()) +
                         (report.band_parts_by_layer > 0 ? ", " + std::to_string(report.band_parts_by_layer) +
                                                               " parts TetGen failed on filled again layer by layer"

@@ -7,6 +7,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -141,13 +143,15 @@ struct PartOutput {
   TetgenFaces faces;
 };
 
-// TetGen's coplanarity tolerance (-T) where its default (1e-8) fails: horizons are nearly
-// flat over kilometres, so neighbouring facets pass for coplanar, and TetGen 1.5.0 then fails
-// to recover the facets it merged (on modelA2 at 150 x 150 with the paper's placement).
-constexpr const char* kTightCoplanarity = "T1e-12";
+// TetGen's coplanarity tolerances (-T), tried in turn where its default (1e-8) fails: horizons
+// are nearly flat over kilometres, so neighbouring facets pass for coplanar, and TetGen 1.5.0
+// then fails to recover the facets it merged. With the paper's placement on modelA2 a part at
+// 150 x 150 needs 1e-12, one at 200 x 200 1e-16 (1e-10 to 1e-14 assert there).
+constexpr std::array<const char*, 3> kCoplanarity{"", "T1e-12", "T1e-16"};
 
 PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
-                     const FillSettings& settings, const fs::path& folder, const std::string& stem, bool tight) {
+                     const FillSettings& settings, const fs::path& folder, const std::string& stem,
+                     std::size_t tolerance) {
   PartOutput out;
   out.facets = part;
   // The part as a surface of its own points (ascending mesh id: TetGen keeps its input points
@@ -170,7 +174,7 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
   numbered.number_facets = true;
   write_tetgen_plc(surface, folder / (stem + ".poly"), numbered);
   std::string switches = "-pYAQ";
-  if (tight) switches += kTightCoplanarity;
+  switches += kCoplanarity[tolerance];
   if (settings.radius_edge > 0) {
     char q[32];
     std::snprintf(q, sizeof q, "q%.6g", settings.radius_edge);
@@ -212,24 +216,27 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
                             FillReport& report) {
   FillResult result;
   if (facets.empty()) return result;
-  // Each part meshed alone, side by side; a part TetGen fails on is meshed again with a tight
-  // coplanarity tolerance, and if that fails too, layer by layer (smaller surfaces that share
+  // Each part meshed alone, side by side; a part TetGen fails on is meshed again with tighter
+  // coplanarity tolerances, and if those fail too, layer by layer (smaller surfaces that share
   // their horizon and fault facets, which -Y keeps as given, so the layers conform; each layer
   // with either tolerance): TetGen 1.5.0's boundary recovery can assert on a part and succeed on
-  // every layer of it. Only a layer that fails with both tolerances stops the fill.
+  // every layer of it. Only a layer that fails with every tolerance stops the fill.
   const auto parts = components(mesh, facets);
   const ScratchFolder folder;
   std::vector<std::vector<PartOutput>> outputs(parts.size());
   std::vector<std::exception_ptr> errors(parts.size());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> retried{0}, tight{0};
-  // A surface meshed with TetGen's default tolerance, else with the tight one.
+  // A surface meshed with TetGen's default tolerance, else with the tighter ones in turn.
   auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool& tightened) {
-    try {
-      return mesh_part(mesh, facets, facets_of, settings, folder.path(), stem, false);
-    } catch (const TetgenFailed&) {
-      tightened = true;
-      return mesh_part(mesh, facets, facets_of, settings, folder.path(), stem + "_tight", true);
+    for (std::size_t t = 0;; ++t) {
+      try {
+        return mesh_part(mesh, facets, facets_of, settings, folder.path(),
+                         stem + (t > 0 ? "_tight" + std::to_string(t) : ""), t);
+      } catch (const TetgenFailed&) {
+        if (t + 1 == kCoplanarity.size()) throw;
+        tightened = true;
+      }
     }
   };
   auto work = [&] {

@@ -26,12 +26,13 @@ struct FillResult {
 struct FillReport {
   std::size_t parts = 0;            // closed surfaces meshed side by side
   std::size_t parts_by_layer = 0;   // of those, meshed again layer by layer after TetGen failed on them
-  std::size_t parts_tightened = 0;  // meshed whole with a tight coplanarity tolerance after the default failed
+  std::size_t parts_tightened = 0;  // meshed whole with a tighter coplanarity tolerance after the default failed
 };
 
-// Each closed part of the surface by its own TetGen; a part TetGen fails on, again with a tight
-// coplanarity tolerance (-T1e-12), then layer by layer. Throws std::runtime_error when TetGen is missing, fails (its
-// last message is quoted) or runs out of time; std::invalid_argument when its output does not keep the given points.
+// Each closed part of the surface by its own TetGen; a part TetGen fails on, again with tighter
+// coplanarity tolerances (-T1e-12, then -T1e-16), then layer by layer. Throws std::runtime_error when TetGen is
+// missing, fails (its last message is quoted) or runs out of time; std::invalid_argument when its output does not keep
+// the given points.
 FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings,
                             FillReport& report);
 
