@@ -50,6 +50,7 @@ class Emitter {
     CellType type;
     std::vector<std::int64_t> ids;
     double quality;
+    bool mirrored;
   };
   [[nodiscard]] Oriented orient(CellType type, std::vector<std::int64_t> ids) const {
     std::vector<Vec3> p(ids.size());
@@ -57,7 +58,8 @@ class Emitter {
       for (std::size_t k = 0; k < ids.size(); ++k) p[k] = point(ids[k]);
       return cell_volume(type, p);
     };
-    if (!(measure() > 0)) {
+    const bool mirrored = !(measure() > 0);
+    if (mirrored) {
       if (type == CellType::wedge) {
         std::swap(ids[1], ids[2]);
         std::swap(ids[4], ids[5]);
@@ -66,7 +68,7 @@ class Emitter {
       }
       measure();
     }
-    return {type, std::move(ids), scaled_jacobian(type, p)};
+    return {type, std::move(ids), scaled_jacobian(type, p), mirrored};
   }
   void cell(const Oriented& o, const ColumnCell& from) {
     mesh_.add_cell(o.type, o.ids);
@@ -363,7 +365,12 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
       }
       // Sheared far enough (a column beside a dipping fault), an extruded piece inverts: the
       // cell is then cut from one apex instead, which meets its neighbours' faces the same way.
-      clean = std::all_of(extruded.begin(), extruded.end(), [](const auto& p) { return p.quality > 0; });
+      // A piece that needs the mirror image when the others of its type do not is folded over them.
+      clean = std::all_of(extruded.begin(), extruded.end(), [&](const auto& p) {
+        const auto first =
+            std::find_if(extruded.begin(), extruded.end(), [&](const auto& o) { return o.type == p.type; });
+        return p.quality > 0 && p.mirrored == first->mirrored;
+      });
     }
     if (clean) {
       for (std::size_t q = 0; q < ta.size(); ++q) {
