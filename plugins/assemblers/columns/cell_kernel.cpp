@@ -1,22 +1,19 @@
 #include "cell_kernel.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace basinmesh::assembly {
 namespace {
-
-double det(const Vec3& a, const Vec3& b, const Vec3& c) {
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-}
 
 // The soft minimum -log(sum exp(-beta d_i)) / beta of the distances, with its gradient and
 // (the negative of) its Hessian.
 struct SoftMin {
   double value = 0;
-  Vec3 gradient{0, 0, 0};
-  std::array<Vec3, 3> curvature{};
+  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d curvature = Eigen::Matrix3d::Zero();
 };
 
 SoftMin soft_min(const std::vector<HalfSpace>& sides, const Vec3& x, double beta) {
@@ -32,14 +29,11 @@ SoftMin soft_min(const std::vector<HalfSpace>& sides, const Vec3& x, double beta
   out.value = nearest - std::log(total) / beta;
   for (std::size_t i = 0; i < sides.size(); ++i) {
     const double p = d[i] / total;
-    const Vec3& n = sides[i].normal;
-    for (int a = 0; a < 3; ++a) {
-      out.gradient[a] += p * n[a];
-      for (int b = 0; b < 3; ++b) out.curvature[a][b] += beta * p * n[a] * n[b];
-    }
+    const Eigen::Vector3d n(sides[i].normal[0], sides[i].normal[1], sides[i].normal[2]);
+    out.gradient += p * n;
+    out.curvature += beta * p * n * n.transpose();
   }
-  for (int a = 0; a < 3; ++a)
-    for (int b = 0; b < 3; ++b) out.curvature[a][b] -= beta * out.gradient[a] * out.gradient[b];
+  out.curvature -= beta * out.gradient * out.gradient.transpose();
   return out;
 }
 
@@ -61,14 +55,13 @@ Vec3 deepest_point(const std::vector<HalfSpace>& sides, Vec3 x, double size) {
     const double beta = sharpness / size;
     for (int iteration = 0; iteration < 50; ++iteration) {
       const SoftMin f = soft_min(sides, x, beta);
-      // Newton's step s: (curvature + a little) s = gradient; the little keeps it solvable
-      // along directions no nearby plane bounds.
-      auto m = f.curvature;
-      for (int a = 0; a < 3; ++a) m[a][a] += 1e-6 * beta;
-      const Vec3 c0{m[0][0], m[1][0], m[2][0]}, c1{m[0][1], m[1][1], m[2][1]}, c2{m[0][2], m[1][2], m[2][2]};
-      const double dm = det(c0, c1, c2);
-      if (!(std::abs(dm) > 0)) break;
-      Vec3 s{det(f.gradient, c1, c2) / dm, det(c0, f.gradient, c2) / dm, det(c0, c1, f.gradient) / dm};
+      // Newton's step s: (curvature + a little) s = gradient; the curvature is a covariance of
+      // the normals (semi-definite), the little keeps it solvable along directions no nearby
+      // plane bounds.
+      const Eigen::Matrix3d m = f.curvature + 1e-6 * beta * Eigen::Matrix3d::Identity();
+      const Eigen::Vector3d step = m.ldlt().solve(f.gradient);
+      if (!step.allFinite()) break;
+      Vec3 s{step[0], step[1], step[2]};
       // Backtracking: the soft minimum must rise.
       bool rose = false;
       for (int halving = 0; halving < 30 && !rose; ++halving) {

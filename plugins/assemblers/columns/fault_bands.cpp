@@ -207,7 +207,6 @@ class Surface {
   }
   // The layers of the facets added from now on (BandFacet::layers).
   void in_layers(std::int32_t a, std::int32_t b = -1) { layers_ = {a, b}; }
-  [[nodiscard]] std::array<std::int32_t, 2> layers() const { return layers_; }
   // What the pyramids of add_shared_quad must not cross.
   void avoid(TriangleObstacles obstacles) { obstacles_ = std::move(obstacles); }
   // A quad as two triangles (cut along the diagonal split_quad gives).
@@ -348,10 +347,14 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
 
   // The fault: every lip (both sides, every horizon) sorted down the fault, zipped pairwise;
   // found first, so that the pyramids on the faces shared with the column cells avoid it.
-  std::vector<std::pair<std::vector<std::int64_t>, std::array<std::int32_t, 2>>> fault;  // triangle, layers
-  std::vector<std::int32_t> fault_of;                                                    // each triangle's fault
-  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;            // lip end -> (trace, position)
-  std::vector<std::vector<std::int64_t>> traces;                                         // per fault, per end
+  struct FaultTriangle {
+    std::array<std::int64_t, 3> corners;
+    std::array<std::int32_t, 2> layers;  // BandFacet::layers
+    std::int32_t tag;                    // the fault's face tag
+  };
+  std::vector<FaultTriangle> fault;
+  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;  // lip end -> (trace, position)
+  std::vector<std::vector<std::int64_t>> traces;                               // per fault, per end
   for (std::size_t f = 0; f < nf; ++f) {
     const auto& fault_lips = lips[f];
     const Vec3 a = surface.point(fault_lips[0].point[0].front()), b = surface.point(fault_lips[0].point[0].back());
@@ -422,13 +425,12 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
         const bool advance_p =
             y + 1 == q.size() || (x + 1 < p.size() && s_of(surface.point(p[x + 1])) <= s_of(surface.point(q[y + 1])));
         if (advance_p) {
-          fault.push_back({{p[x], p[x + 1], q[y]}, layers});
+          fault.push_back({{p[x], p[x + 1], q[y]}, layers, static_cast<std::int32_t>(nh + f)});
           ++x;
         } else {
-          fault.push_back({{p[x], q[y + 1], q[y]}, layers});
+          fault.push_back({{p[x], q[y + 1], q[y]}, layers, static_cast<std::int32_t>(nh + f)});
           ++y;
         }
-        fault_of.push_back(static_cast<std::int32_t>(f));
       }
     }
     for (const bool last : {false, true}) {
@@ -445,10 +447,9 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
 
   {
     std::vector<std::array<std::int64_t, 3>> triangles;
-    for (const auto& [polygon, layers] : fault)
-      if (polygon[0] != polygon[1] && polygon[1] != polygon[2] && polygon[2] != polygon[0])
-        triangles.push_back({polygon[0], polygon[1], polygon[2]});
-    surface.avoid(TriangleObstacles(mesh, std::move(triangles)));
+    for (const FaultTriangle& t : fault)
+      if (const auto& c = t.corners; c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) triangles.push_back(c);
+    surface.avoid(TriangleObstacles(mesh, triangles));
   }
 
   // Horizon faces over the bands: the horizon's own diagonal wall cuts a quad, else the column
@@ -554,10 +555,10 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
 
   // The fault's triangles, added here (after the faces shared with the column cells, so that
   // TetGen is given the facets in the same order as before they were found first).
-  for (std::size_t t = 0; t < fault.size(); ++t) {
-    surface.in_layers(fault[t].second[0], fault[t].second[1]);
+  for (const auto& [c, layers, tag] : fault) {
+    surface.in_layers(layers[0], layers[1]);
     const auto before = out.facets.size();
-    surface.add(fault[t].first, static_cast<std::int32_t>(nh) + fault_of[t], true);
+    surface.add({c[0], c[1], c[2]}, tag, true);
     out.fault_triangles += out.facets.size() - before;
   }
 

@@ -141,6 +141,7 @@ struct PartOutput {
   TetgenNodes nodes;
   TetgenElements elements;
   TetgenFaces faces;
+  std::size_t tolerance = 0;  // the kCoplanarity TetGen took
 };
 
 // TetGen's coplanarity tolerances (-T), tried in turn where its default (1e-8) fails: horizons
@@ -154,6 +155,7 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
                      std::size_t tolerance) {
   PartOutput out;
   out.facets = part;
+  out.tolerance = tolerance;
   // The part as a surface of its own points (ascending mesh id: TetGen keeps its input points
   // first and in order), each facet numbered by its place in the part.
   std::map<std::int64_t, std::int64_t> local;
@@ -228,24 +230,22 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> retried{0}, tight{0};
   // A surface meshed with TetGen's default tolerance, else with the tighter ones in turn.
-  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool& tightened) {
+  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem) {
     for (std::size_t t = 0;; ++t) {
       try {
         return mesh_part(mesh, facets, facets_of, settings, folder.path(),
                          stem + (t > 0 ? "_tight" + std::to_string(t) : ""), t);
       } catch (const TetgenFailed&) {
         if (t + 1 == kCoplanarity.size()) throw;
-        tightened = true;
       }
     }
   };
   auto work = [&] {
     for (std::size_t p; (p = next++) < parts.size();) {
       const std::string stem = "bands" + std::to_string(p);
-      bool tightened = false;
       try {
-        outputs[p].push_back(mesh_either(parts[p], stem, tightened));
-        if (tightened) ++tight;
+        outputs[p].push_back(mesh_either(parts[p], stem));
+        if (outputs[p].back().tolerance > 0) ++tight;
         continue;
       } catch (const TetgenFailed&) {
         const auto layers = by_layer(facets, parts[p]);
@@ -255,10 +255,8 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
         }
         ++retried;
         try {
-          for (std::size_t l = 0; l < layers.size(); ++l) {
-            bool ignored = false;
-            outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l), ignored));
-          }
+          for (std::size_t l = 0; l < layers.size(); ++l)
+            outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l)));
         } catch (...) {
           errors[p] = std::current_exception();
         }

@@ -1,5 +1,7 @@
 #include "triangle_obstacles.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,10 +9,10 @@
 namespace basinmesh::assembly {
 namespace {
 
+// Six times the signed volume of tetrahedron abcd: the side of plane abc that d lies on.
 double orient(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const Vec3 w{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  const std::array<Vec3, 4> t{a, b, c, d};
+  return cell_volume(CellType::tetra, t);
 }
 
 // Segment pq through the inside of triangle abc (touching an edge or lying in its plane is not).
@@ -23,43 +25,35 @@ bool crosses(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, const V
 
 }  // namespace
 
-TriangleObstacles::TriangleObstacles(const VolumeMesh& mesh, std::vector<std::array<std::int64_t, 3>> triangles)
-    : mesh_(&mesh), triangles_(std::move(triangles)) {
-  if (triangles_.empty()) return;
-  double x1 = -std::numeric_limits<double>::max(), y1 = x1, edges = 0;
-  x0_ = y0_ = std::numeric_limits<double>::max();
-  for (const auto& t : triangles_)
+TriangleObstacles::TriangleObstacles(const VolumeMesh& mesh, const std::vector<std::array<std::int64_t, 3>>& triangles)
+    : mesh_(&mesh) {
+  if (triangles.empty()) return;
+  PlanBox all = box(triangles.front());
+  double edges = 0;
+  for (const auto& t : triangles) {
+    const PlanBox b = box(t);
+    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
     for (int k = 0; k < 3; ++k) {
-      const Vec3 a = point(t[k]), b = point(t[(k + 1) % 3]);
-      x0_ = std::min(x0_, a[0]);
-      y0_ = std::min(y0_, a[1]);
-      x1 = std::max(x1, a[0]);
-      y1 = std::max(y1, a[1]);
-      edges += std::hypot(b[0] - a[0], b[1] - a[1]);
+      const Vec3 p = point(t[k]), q = point(t[(k + 1) % 3]);
+      edges += std::hypot(q[0] - p[0], q[1] - p[1]);
     }
+  }
   // Cells about as wide as the triangles (at most 1024 a side).
-  cell_ = std::max({edges / (3.0 * static_cast<double>(triangles_.size())), (x1 - x0_) / 1024, (y1 - y0_) / 1024,
-                    1e-9 * (std::abs(x1) + std::abs(y1) + 1)});
-  nx_ = static_cast<std::size_t>((x1 - x0_) / cell_) + 1;
-  ny_ = static_cast<std::size_t>((y1 - y0_) / cell_) + 1;
+  x0_ = all.x0;
+  y0_ = all.y0;
+  cell_ = std::max({edges / (3.0 * static_cast<double>(triangles.size())), (all.x1 - all.x0) / 1024,
+                    (all.y1 - all.y0) / 1024, 1e-9 * (std::abs(all.x1) + std::abs(all.y1) + 1)});
+  nx_ = static_cast<std::size_t>((all.x1 - all.x0) / cell_) + 1;
+  ny_ = static_cast<std::size_t>((all.y1 - all.y0) / cell_) + 1;
   buckets_.resize(nx_ * ny_);
-  auto given = std::move(triangles_);
-  triangles_.clear();
-  for (const auto& t : given) add(t);
+  for (const auto& t : triangles) add(t);
 }
 
 void TriangleObstacles::add(const std::array<std::int64_t, 3>& triangle) {
-  if (buckets_.empty()) return;  // nothing to avoid: none added
-  double x0 = std::numeric_limits<double>::max(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const auto v : triangle) {
-    const Vec3 p = point(v);
-    x0 = std::min(x0, p[0]);
-    y0 = std::min(y0, p[1]);
-    x1 = std::max(x1, p[0]);
-    y1 = std::max(y1, p[1]);
-  }
-  for (std::size_t j = row(y0); j <= row(y1); ++j)
-    for (std::size_t i = column(x0); i <= column(x1); ++i) buckets_[j * nx_ + i].push_back(triangles_.size());
+  if (buckets_.empty()) return;  // nothing to avoid: none given
+  const PlanBox b = box(triangle);
+  for (std::size_t j = row(b.y0); j <= row(b.y1); ++j)
+    for (std::size_t i = column(b.x0); i <= column(b.x1); ++i) buckets_[j * nx_ + i].push_back(triangles_.size());
   triangles_.push_back(triangle);
 }
 
@@ -75,11 +69,21 @@ Vec3 TriangleObstacles::point(std::int64_t id) const {
   return {mesh_->points[o], mesh_->points[o + 1], mesh_->points[o + 2]};
 }
 
-std::vector<std::size_t> TriangleObstacles::near(double x0, double y0, double x1, double y1) const {
+template <std::size_t N>
+TriangleObstacles::PlanBox TriangleObstacles::box(const std::array<std::int64_t, N>& ids) const {
+  PlanBox b{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
+            -std::numeric_limits<double>::max()};
+  for (const auto v : ids) {
+    const Vec3 p = point(v);
+    b = {std::min(b.x0, p[0]), std::min(b.y0, p[1]), std::max(b.x1, p[0]), std::max(b.y1, p[1])};
+  }
+  return b;
+}
+
+std::vector<std::size_t> TriangleObstacles::near(const PlanBox& b) const {
   std::vector<std::size_t> out;
-  if (buckets_.empty()) return out;
-  for (std::size_t j = row(y0); j <= row(y1); ++j)
-    for (std::size_t i = column(x0); i <= column(x1); ++i)
+  for (std::size_t j = row(b.y0); j <= row(b.y1); ++j)
+    for (std::size_t i = column(b.x0); i <= column(b.x1); ++i)
       out.insert(out.end(), buckets_[j * nx_ + i].begin(), buckets_[j * nx_ + i].end());
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -89,15 +93,11 @@ std::vector<std::size_t> TriangleObstacles::near(double x0, double y0, double x1
 bool TriangleObstacles::crossed_by(const std::array<std::int64_t, 4>& base, const Vec3& apex) const {
   if (buckets_.empty()) return false;
   std::array<Vec3, 4> b{};
-  double x0 = apex[0], y0 = apex[1], x1 = apex[0], y1 = apex[1];
-  for (int k = 0; k < 4; ++k) {
-    b[k] = point(base[k]);
-    x0 = std::min(x0, b[k][0]);
-    y0 = std::min(y0, b[k][1]);
-    x1 = std::max(x1, b[k][0]);
-    y1 = std::max(y1, b[k][1]);
-  }
-  for (const std::size_t t : near(x0, y0, x1, y1)) {
+  for (int k = 0; k < 4; ++k) b[k] = point(base[k]);
+  PlanBox around = box(base);
+  around = {std::min(around.x0, apex[0]), std::min(around.y0, apex[1]), std::max(around.x1, apex[0]),
+            std::max(around.y1, apex[1])};
+  for (const std::size_t t : near(around)) {
     const auto& tri = triangles_[t];
     const std::array<Vec3, 3> c{point(tri[0]), point(tri[1]), point(tri[2])};
     auto shares = [&](std::int64_t v) { return std::find(tri.begin(), tri.end(), v) != tri.end(); };

@@ -15,7 +15,7 @@ class TriangleObstacles {
  public:
   TriangleObstacles() = default;
   // The buckets are sized by these triangles (more can be added anywhere later).
-  TriangleObstacles(const VolumeMesh& mesh, std::vector<std::array<std::int64_t, 3>> triangles);
+  TriangleObstacles(const VolumeMesh& mesh, const std::vector<std::array<std::int64_t, 3>>& triangles);
   void add(const std::array<std::int64_t, 3>& triangle);
 
   // Whether the pyramid over base (point ids) with the new apex crosses a triangle: one of its
@@ -24,8 +24,13 @@ class TriangleObstacles {
   [[nodiscard]] bool crossed_by(const std::array<std::int64_t, 4>& base, const Vec3& apex) const;
 
  private:
+  struct PlanBox {
+    double x0, y0, x1, y1;
+  };
   [[nodiscard]] Vec3 point(std::int64_t id) const;
-  [[nodiscard]] std::vector<std::size_t> near(double x0, double y0, double x1, double y1) const;
+  template <std::size_t N>
+  [[nodiscard]] PlanBox box(const std::array<std::int64_t, N>& ids) const;
+  [[nodiscard]] std::vector<std::size_t> near(const PlanBox& b) const;
   [[nodiscard]] std::size_t column(double x) const;
   [[nodiscard]] std::size_t row(double y) const;
 
