@@ -83,32 +83,82 @@ LargeVector<Weights4> prolongation(const GridStencil& a, const std::vector<Inter
   return w;
 }
 
-struct Parent {
-  std::size_t index;   // the coarse node
-  std::uint32_t i, j;  // its padded coordinates
-  double weight;
-};
-
-// The (up to 4) coarse nodes fine node (i,j) interpolates from, with their weights.
-[[gnu::always_inline]] inline int parents_of(const std::vector<Interpolation>& ci, const std::vector<Interpolation>& cj,
-                                             const Weights4& w, std::size_t coarse_stride, std::uint32_t i,
-                                             std::uint32_t j, std::array<Parent, 4>& out) {
-  int n = 0;
-  const std::array<std::uint32_t, 4> pi{ci[i].p0, ci[i].p1, ci[i].p0, ci[i].p1};
-  const std::array<std::uint32_t, 4> pj{cj[j].p0, cj[j].p0, cj[j].p1, cj[j].p1};
-  for (int k = 0; k < 4; ++k)
-    if (w[k] != 0) out[n++] = {pj[k] * coarse_stride + pi[k], pi[k], pj[k], static_cast<double>(w[k])};
-  return n;
-}
-
 // The coefficient index of the coarse neighbour at (di, dj), each in -1..1.
 constexpr std::array<std::array<int, 3>, 3> kCoefficientAt{{{6, 7, 8}, {5, 0, 1}, {4, 3, 2}}};
 
-// P^T A P with P bilinear and zero on fixed fine nodes, node by node: a fine free node f couples
-// to its stencil neighbours g, and each pair of their parents (I, J) gets w_fI a_fg w_gJ. I and
-// J are at most one coarse line apart, so the coarse stencil is 9-point again. A coarse node
-// that no free fine node sees, or whose diagonal is not positive, is fixed (dropped, row and
-// column, so that symmetry is kept).
+// Where the parents of a fine line's neighbours (d = -1, 0, 1) lie, relative to the line's own
+// first parent p0, shifted by one: 0..3 for -1..2 (a C-line's neighbours reach -1..1, an
+// F-line's 0..1, and 2 is where an F-line's second parent sees its own +1 neighbour).
+struct LineWindow {
+  std::array<std::array<std::uint8_t, 2>, 3> at{};  // [d + 1][parent]
+  std::array<bool, 3> inside{};                     // false for the ghost line beyond the border
+  std::uint8_t second = 0;                          // the line's own p1 - p0 (0 or 1)
+  enum Kind : std::uint8_t { c_line, f_line, other } kind = other;
+
+  [[nodiscard]] bool same(const LineWindow& o) const { return at == o.at && inside == o.inside && second == o.second; }
+};
+
+// The windows of every line but those at the borders: as constants, they let the compiler keep a
+// node's row of A P in registers.
+constexpr LineWindow kCLine{{{{0, 1}, {1, 1}, {1, 2}}}, {true, true, true}, 0, LineWindow::c_line};
+constexpr LineWindow kFLine{{{{1, 1}, {1, 2}, {2, 2}}}, {true, true, true}, 1, LineWindow::f_line};
+
+std::vector<LineWindow> line_windows(const std::vector<Interpolation>& c) {
+  const auto n = static_cast<std::ptrdiff_t>(c.size());
+  std::vector<LineWindow> out(c.size());
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    LineWindow& w = out[static_cast<std::size_t>(i)];
+    const std::uint32_t base = c[static_cast<std::size_t>(i)].p0;
+    w.second = static_cast<std::uint8_t>(c[static_cast<std::size_t>(i)].p1 - base);
+    for (int d = -1; d <= 1; ++d) {
+      if (i + d < 0 || i + d >= n) continue;
+      const Interpolation& g = c[static_cast<std::size_t>(i + d)];
+      w.inside[d + 1] = true;
+      w.at[d + 1] = {static_cast<std::uint8_t>(g.p0 + 1 - base), static_cast<std::uint8_t>(g.p1 + 1 - base)};
+    }
+    w.kind = w.same(kCLine) ? LineWindow::c_line : w.same(kFLine) ? LineWindow::f_line : LineWindow::other;
+  }
+  return out;
+}
+
+// Fine node f's part of P^T A P: its row of A P (the sum over its stencil neighbours g of
+// a_fg w_gJ) gathered on the 4 x 4 coarse window around its first parent, then w_fI times that
+// row scattered to each of its parents I, whose stencils start at `to` (the first parent).
+[[gnu::always_inline]] inline void galerkin_node(const LineWindow& x, const LineWindow& y, const GridStencil& fine,
+                                                 const LargeVector<Weights4>& w, std::size_t f,
+                                                 std::array<double, 9>* to, std::size_t coarse_stride) {
+  const auto& row = fine.a[f];
+  std::array<std::array<double, 4>, 4> ap{};  // [y][x], both 0..3 for -1..2 around f's p0
+#pragma GCC unroll 9
+  for (int k = 0; k < 9; ++k) {
+    const int di = k == 0 ? 0 : kStencilDirection[k - 1][0], dj = k == 0 ? 0 : kStencilDirection[k - 1][1];
+    if (!x.inside[di + 1] || !y.inside[dj + 1]) continue;
+    const Weights4& wg =
+        w[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(f) + (k == 0 ? 0 : fine.offset(k - 1)))];
+    const auto& gx = x.at[di + 1];
+    const auto& gy = y.at[dj + 1];
+    ap[gy[0]][gx[0]] += row[k] * static_cast<double>(wg[0]);
+    ap[gy[0]][gx[1]] += row[k] * static_cast<double>(wg[1]);
+    ap[gy[1]][gx[0]] += row[k] * static_cast<double>(wg[2]);
+    ap[gy[1]][gx[1]] += row[k] * static_cast<double>(wg[3]);
+  }
+  const Weights4& wf = w[f];
+  for (int ay = 0; ay <= y.second; ++ay)
+    for (int ax = 0; ax <= x.second; ++ax) {
+      auto& sum = to[static_cast<std::size_t>(ay) * coarse_stride + static_cast<std::size_t>(ax)];
+      const auto weight = static_cast<double>(wf[ax + 2 * ay]);
+#pragma GCC unroll 3
+      for (int dj = 0; dj < 3; ++dj)
+#pragma GCC unroll 3
+        for (int di = 0; di < 3; ++di)
+          sum[static_cast<std::size_t>(kCoefficientAt[dj][di])] += weight * ap[ay + dj][ax + di];
+    }
+}
+
+// P^T A P with P zero on fixed fine nodes, node by node (galerkin_node). I and J are at most one
+// coarse line apart, so the coarse stencil is 9-point again. A coarse node that no free fine node
+// sees, or whose diagonal is not positive, is fixed (dropped, row and column, so that symmetry
+// is kept).
 GridStencil galerkin(const GridStencil& fine, const std::vector<Interpolation>& ci,
                      const std::vector<Interpolation>& cj, const LargeVector<Weights4>& w, std::uint32_t mi,
                      std::uint32_t mj) {
@@ -116,37 +166,23 @@ GridStencil galerkin(const GridStencil& fine, const std::vector<Interpolation>& 
   const std::size_t cs = coarse.stride();
   auto& sum = coarse.a;  // summed in place, then checked
   std::fill(sum.begin(), sum.end(), std::array<double, 9>{});
-  std::array<Parent, 4> pf{};
-  std::array<std::array<Parent, 4>, 9> pg{};
-  std::array<int, 9> ng{};
+  const std::vector<LineWindow> wx = line_windows(ci), wy = line_windows(cj);
   for (std::uint32_t j = 0; j < fine.nj; ++j)
     for (std::uint32_t i = 0; i < fine.ni; ++i) {
       const std::size_t f = fine.at(i, j);
       if (!fine.free[f]) continue;
-      const int nf = parents_of(ci, cj, w[f], cs, i, j, pf);
-      const auto& row = fine.a[f];
-      for (int k = 0; k < 9; ++k) {
-        ng[k] = 0;
-        if (row[k] == 0) continue;
-        const int di = k == 0 ? 0 : kStencilDirection[k - 1][0], dj = k == 0 ? 0 : kStencilDirection[k - 1][1];
-        if (k > 0 && !fine.free[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(f) + fine.offset(k - 1))])
-          continue;
-        const std::size_t g =
-            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(f) + (k == 0 ? 0 : fine.offset(k - 1)));
-        ng[k] = parents_of(ci, cj, w[g], cs, static_cast<std::uint32_t>(static_cast<int>(i) + di),
-                           static_cast<std::uint32_t>(static_cast<int>(j) + dj), pg[k]);
-      }
-      for (int a = 0; a < nf; ++a) {
-        auto& to = sum[pf[a].index];
-        for (int k = 0; k < 9; ++k) {
-          const double wa = pf[a].weight * row[k];
-          for (int b = 0; b < ng[k]; ++b) {
-            const auto di = static_cast<std::size_t>(pg[k][b].i + 1 - pf[a].i);
-            const auto dj = static_cast<std::size_t>(pg[k][b].j + 1 - pf[a].j);
-            to[static_cast<std::size_t>(kCoefficientAt[dj][di])] += wa * pg[k][b].weight;
-          }
-        }
-      }
+      const LineWindow &x = wx[i], &y = wy[j];
+      std::array<double, 9>* to = &sum[cj[j].p0 * cs + ci[i].p0];
+      if (x.kind == LineWindow::c_line && y.kind == LineWindow::c_line)
+        galerkin_node(kCLine, kCLine, fine, w, f, to, cs);
+      else if (x.kind == LineWindow::f_line && y.kind == LineWindow::c_line)
+        galerkin_node(kFLine, kCLine, fine, w, f, to, cs);
+      else if (x.kind == LineWindow::c_line && y.kind == LineWindow::f_line)
+        galerkin_node(kCLine, kFLine, fine, w, f, to, cs);
+      else if (x.kind == LineWindow::f_line && y.kind == LineWindow::f_line)
+        galerkin_node(kFLine, kFLine, fine, w, f, to, cs);
+      else
+        galerkin_node(x, y, fine, w, f, to, cs);
     }
   for (std::size_t v = 0; v < coarse.size(); ++v) {
     double off = 0;
@@ -205,6 +241,7 @@ struct StructuredMultigrid::Hierarchy {
     template <std::size_t N>
     Pair sum(std::size_t v, const GridField& x, const std::array<int, N>& order) const {
       double s0 = 0, s1 = 0;
+#pragma GCC unroll 8
       for (const int d : order) {
         const Pair& n = x[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset[d])];
         s0 += static_cast<double>(a[v].scaled[d]) * n[0];
@@ -218,36 +255,40 @@ struct StructuredMultigrid::Hierarchy {
       x[v] = {b[v][0] * inv - s[0] - w * n[0], b[v][1] * inv - s[1] - w * n[1]};
     }
 
-    // Forward Gauss-Seidel from x = 0: only the nodes already updated (W, SW, S, SE) count.
-    void first_sweep(const GridField& b, GridField& x) const {
-      for (std::uint32_t j = 0; j < nj; ++j)
-        for (std::size_t v = row(j), end = v + ni; v < end; ++v) {
-          if (!free[v]) {
-            x[v] = {0, 0};
-            continue;
-          }
-          update(v, b, x, sum(v, x, std::array<int, 3>{5, 6, 7}), 4);
-        }
-    }
-    // The residual b - A x, restricted at once to the coarser level's right-hand side (P^T r).
-    void residual_restrict(const GridField& b, const GridField& x, Level& coarse) const {
+    // Forward Gauss-Seidel from x = 0 (only the nodes already updated, W, SW, S, SE, count), and
+    // the residual b - A x restricted to the coarser level's right-hand side (P^T r) one row
+    // behind it, while the rows it reads are still in cache: one pass over the level, not two.
+    void sweep_and_restrict(const GridField& b, GridField& x, Level& coarse) const {
       std::fill(coarse.rhs.begin(), coarse.rhs.end(), Pair{0, 0});
-      for (std::uint32_t j = 0; j < nj; ++j) {
-        const Interpolation& y = cj[j];
-        for (std::uint32_t i = 0; i < ni; ++i) {
-          const std::size_t v = row(j) + i;
-          if (!free[v]) continue;
-          const Pair s = sum(v, x, std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
-          const double c = a[v].centre;
-          const Pair r{b[v][0] - c * (x[v][0] + s[0]), b[v][1] - c * (x[v][1] + s[1])};
-          const Interpolation& xi = ci[i];
-          const std::array<std::size_t, 4> to{y.p0 * coarse.stride + xi.p0, y.p0 * coarse.stride + xi.p1,
-                                              y.p1 * coarse.stride + xi.p0, y.p1 * coarse.stride + xi.p1};
-          const Weights4& w = weight[v];
-          for (int k = 0; k < 4; ++k) {
-            coarse.rhs[to[k]][0] += static_cast<double>(w[k]) * r[0];
-            coarse.rhs[to[k]][1] += static_cast<double>(w[k]) * r[1];
+      for (std::uint32_t j = 0; j <= nj; ++j) {
+        if (j < nj)
+          for (std::size_t v = row(j), end = v + ni; v < end; ++v) {
+            if (!free[v]) {
+              x[v] = {0, 0};
+              continue;
+            }
+            update(v, b, x, sum(v, x, std::array<int, 3>{5, 6, 7}), 4);
           }
+        if (j > 0) restrict_row(j - 1, b, x, coarse);
+      }
+    }
+    // Row j of P^T (b - A x) added to the coarser level's right-hand side.
+    void restrict_row(std::uint32_t j, const GridField& b, const GridField& x, Level& coarse) const {
+      const Interpolation& y = cj[j];
+      for (std::uint32_t i = 0; i < ni; ++i) {
+        const std::size_t v = row(j) + i;
+        if (!free[v]) continue;
+        const Pair s = sum(v, x, std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
+        const double c = a[v].centre;
+        const Pair r{b[v][0] - c * (x[v][0] + s[0]), b[v][1] - c * (x[v][1] + s[1])};
+        const Interpolation& xi = ci[i];
+        const std::array<std::size_t, 4> to{y.p0 * coarse.stride + xi.p0, y.p0 * coarse.stride + xi.p1,
+                                            y.p1 * coarse.stride + xi.p0, y.p1 * coarse.stride + xi.p1};
+        const Weights4& w = weight[v];
+        for (int k = 0; k < 4; ++k) {
+          if (w[k] == 0) continue;  // most: a C-line's second parent is its first (no chain of stores to one node)
+          coarse.rhs[to[k]][0] += static_cast<double>(w[k]) * r[0];
+          coarse.rhs[to[k]][1] += static_cast<double>(w[k]) * r[1];
         }
       }
     }
@@ -297,8 +338,7 @@ struct StructuredMultigrid::Hierarchy {
       return;
     }
     Level& coarse = levels[l + 1];
-    level.first_sweep(b, x);
-    level.residual_restrict(b, x, coarse);
+    level.sweep_and_restrict(b, x, coarse);
     cycle(l + 1, coarse.rhs, coarse.solution);
     level.correct_and_sweep_back(coarse, b, x);
   }
