@@ -308,8 +308,9 @@ class Mesher(unittest.TestCase):
 
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
-            "modelA5": ([], "fault f1 leaves 3 lips on the horizon (faults that meet?)",
-                        "not supported yet"),
+            # Sewn and flattened (test_fault_junction), then refused where f3's chain should end on f1's.
+            "modelA5": ([], "stage 'match' (matchers.nearest) failed: horizon box_top: fault f3 ends on fault f1 at uv",
+                        "(faults that meet): matchers.nearest does not match such a fault yet"),
         }
         for name, (args, message, tail) in cases.items():
             out = self.tmp / f"{name}.vtu"

@@ -459,6 +459,15 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
   const std::size_t nh = out.horizons.size();
   auto where = [&](std::size_t h) { return "horizon " + model.horizons[h].name; };
   auto name = [&](std::int32_t f) { return model.faults.at(static_cast<std::size_t>(f)).name; };
+  for (std::size_t h = 0; h < nh; ++h)
+    for (const auto& path : unfolded.horizons[h].fault_paths)
+      if (path.ends_on != BorderTag::kNone) {
+        const Vec2& junction = path.path.points.back();
+        char buffer[96];
+        std::snprintf(buffer, sizeof buffer, " at uv (%.6g, %.6g)", junction[0], junction[1]);
+        throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " ends on fault " + name(path.ends_on) +
+                                    buffer + " (faults that meet): matchers.nearest does not match such a fault yet");
+      }
   if (!settings.shared) {
     for (std::size_t h = 0; h < nh; ++h) {
       HorizonMatcher matcher(out, out.horizons[h], settings, report, where(h));

@@ -120,10 +120,27 @@ Lip lip_from(const Soup& soup, const std::vector<std::size_t>& run, bool reverse
   return lip;
 }
 
+// Two runs of one fault that meet where another fault ends on it (first's end and second's
+// start lie at that fault's two lips, united when it is sewn), as one lip, reversed if asked.
+Lip join(const Soup& soup, const std::vector<std::size_t>& first, const std::vector<std::size_t>& second,
+         bool reversed) {
+  Lip lip = lip_from(soup, first, false);
+  const Lip rest = lip_from(soup, second, false);
+  lip.vertices.insert(lip.vertices.end(), rest.vertices.begin() + 1, rest.vertices.end());
+  lip.edges.insert(lip.edges.end(), rest.edges.begin(), rest.edges.end());
+  if (reversed) {
+    std::reverse(lip.vertices.begin(), lip.vertices.end());
+    std::reverse(lip.edges.begin(), lip.edges.end());
+  }
+  return lip;
+}
+
+// A lip joined from two runs lists one vertex where the runs meet, so lengths (and positions,
+// in LipZipper::insert) come from the edges themselves.
 std::vector<double> arc_length(const Soup& soup, const Lip& lip) {
   std::vector<double> t(lip.vertices.size(), 0.0);
   for (std::size_t k = 1; k < t.size(); ++k)
-    t[k] = t[k - 1] + distance(soup.xyz[lip.vertices[k - 1]], soup.xyz[lip.vertices[k]]);
+    t[k] = t[k - 1] + distance(soup.xyz[lip.edges[k - 1].first], soup.xyz[lip.edges[k - 1].second]);
   const double total = t.back();
   if (!(total > 0)) return t;
   for (double& v : t) v /= total;
@@ -181,12 +198,12 @@ class LipZipper {
   std::uint32_t insert(const Lip& lip, const std::vector<double>& tl, std::size_t k, double t) {
     const double span = tl[k + 1] - tl[k];
     const double f = span > 0 ? (t - tl[k]) / span : 0.5;
-    const Vec3& a = soup_.xyz[lip.vertices[k]];
-    const Vec3& b = soup_.xyz[lip.vertices[k + 1]];
+    const Edge& edge = lip.edges[k];
+    const bool forward = edge.first == lip.vertices[k] || edge.second == lip.vertices[k + 1];
+    const Vec3& a = soup_.xyz[forward ? edge.first : edge.second];
+    const Vec3& b = soup_.xyz[forward ? edge.second : edge.first];
     const auto v = static_cast<std::uint32_t>(soup_.xyz.size());
     soup_.xyz.push_back({a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])});
-    const Edge& edge = lip.edges[k];
-    const bool forward = edge.first == lip.vertices[k];
     insertions_[edge].push_back({forward ? f : 1.0 - f, v});
     return v;
   }
@@ -253,8 +270,13 @@ SewnHorizon sew_horizon(const Surface& surface, const std::string& where, const 
     return tag.role == SurfaceRole::fault ? tag.index : BorderTag::kNone;
   };
 
-  // Runs of border edges on one fault, per fault, in loop order.
-  std::map<std::int32_t, std::vector<std::vector<std::size_t>>> runs;
+  // Runs of border edges on one fault, per fault, in loop order, with what the loop meets just
+  // before and just after each (another fault there: a fault that ends on this one).
+  struct Run {
+    std::vector<std::size_t> edges;
+    std::int32_t before = BorderTag::kNone, after = BorderTag::kNone;
+  };
+  std::map<std::int32_t, std::vector<Run>> runs;
   for (const auto& loop : loops) {
     const std::size_t n = loop.size();
     std::size_t start = n;
@@ -270,8 +292,10 @@ SewnHorizon sew_horizon(const Surface& surface, const std::string& where, const 
       const std::size_t e = loop[(start + k) % n];
       const std::int32_t f = fault_of(e);
       if (f == BorderTag::kNone) continue;
-      if (k == 0 || fault_of(loop[(start + k - 1) % n]) != f) runs[f].emplace_back();
-      runs[f].back().push_back(e);
+      const std::int32_t before = fault_of(loop[(start + k + n - 1) % n]);
+      if (k == 0 || before != f) runs[f].push_back({{}, before, BorderTag::kNone});
+      runs[f].back().edges.push_back(e);
+      runs[f].back().after = fault_of(loop[(start + k + 1) % n]);
     }
   }
 
@@ -284,11 +308,40 @@ SewnHorizon sew_horizon(const Surface& surface, const std::string& where, const 
     path.fault = f;
     Lip p;
     Lip q;
-    if (list.size() == 2) {  // across the horizon: the lips run in opposite directions
-      p = lip_from(soup, list[0], false);
-      q = lip_from(soup, list[1], true);
+    // A run whose loop goes on along another fault at one of its ends: a junction, where one of
+    // the two faults ends on the other.
+    auto meets = [](const Run& r) { return r.before != BorderTag::kNone || r.after != BorderTag::kNone; };
+    bool junction_first = false;  // this fault ends on another one at its path's first vertex
+    if (list.size() == 2) {       // across the horizon: the lips run in opposite directions
+      p = lip_from(soup, list[0].edges, false);
+      q = lip_from(soup, list[1].edges, true);
+      if (meets(list[0]) || meets(list[1])) {  // it ends on another fault: both lips meet that one at one end
+        const bool front = list[0].before != BorderTag::kNone;
+        const std::int32_t g = front ? list[0].before : list[0].after;
+        if ((list[0].before != BorderTag::kNone && list[0].after != BorderTag::kNone) ||
+            (front ? list[1].after : list[1].before) != g)
+          throw std::invalid_argument(where + ": fault " + fault_name(f) + " meets other faults at both ends near " +
+                                      at(soup.xyz[p.vertices.front()]) + ": not supported yet");
+        path.ends_on = g;
+        junction_first = front;
+      }
+    } else if (list.size() == 3) {  // another fault ends on this one: one lip whole, the other cut in two
+      auto find = [&](bool before, bool after) {
+        std::size_t found = 3;
+        for (std::size_t k = 0; k < 3; ++k)
+          if ((list[k].before != BorderTag::kNone) == before && (list[k].after != BorderTag::kNone) == after)
+            found = found == 3 ? k : 4;  // 4: more than one
+        return found;
+      };
+      const std::size_t whole = find(false, false), ending = find(false, true), starting = find(true, false);
+      if (whole > 2 || ending > 2 || starting > 2 || list[ending].after != list[starting].before)
+        throw std::invalid_argument(where + ": fault " + fault_name(f) +
+                                    " leaves 3 lips on the horizon that are not one whole lip and one cut where a "
+                                    "single other fault ends on it: not supported yet");
+      p = lip_from(soup, list[whole].edges, false);
+      q = join(soup, list[ending].edges, list[starting].edges, true);
     } else if (list.size() == 1) {  // ending inside: one run out to the tip and back
-      const auto& run = list[0];
+      const auto& run = list[0].edges;
       const Vec3& a = soup.xyz[soup.border[run.front()].edge.first];
       const Vec3& b = soup.xyz[soup.border[run.back()].edge.second];
       const Vec3 mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
@@ -306,11 +359,18 @@ SewnHorizon sew_horizon(const Surface& surface, const std::string& where, const 
       path.ends_inside = true;
     } else {
       throw std::invalid_argument(where + ": fault " + fault_name(f) + " leaves " + std::to_string(list.size()) +
-                                  " lips on the horizon (faults that meet?); supported are 2 (a fault across it) or 1 "
-                                  "(a fault ending inside it), others not supported yet");
+                                  " lips on the horizon (faults that meet?); supported are 2 (a fault across it or "
+                                  "ending on another), 1 (a fault ending inside it) and 3 (another fault ending on "
+                                  "it), others not supported yet");
     }
     const double spacing = 1.0 / static_cast<double>(std::max(p.edges.size(), q.edges.size()));
-    pairings.push_back(zipper.zip(p, q, 0.05 * spacing));
+    Pairing pairing = zipper.zip(p, q, 0.05 * spacing);
+    if (junction_first) {  // the junction last, as a tip is
+      std::reverse(pairing.pairs.begin(), pairing.pairs.end());
+      std::reverse(pairing.t.begin(), pairing.t.end());
+      for (double& t : pairing.t) t = 1.0 - t;
+    }
+    pairings.push_back(std::move(pairing));
     paths.push_back(path);
   }
   apply_insertions(soup, insertions);
