@@ -2,13 +2,18 @@
 // horizon f3 cuts (one whole, one cut in two where f3 meets it) and f3 two that end on f1. Sewn, each
 // horizon must be one disk flattened one-to-one onto the box, with f3's path ending on a vertex
 // of f1's path.
+#include <barycentric_map.hpp>
+#include <coons_grid.hpp>
 #include <gocad_reader.hpp>
 #include <harmonic_unfolding.hpp>
+#include <matched_nodes.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 namespace basinmesh {
@@ -85,6 +90,81 @@ TEST(FaultJunction, ModelA5HorizonsSewnIntoOneDiskEach) {
     // f3's path crosses f1's nowhere but at the junction: their vertices share only it.
     for (std::size_t v = 0; v + 1 < ending->vertices.size(); ++v)
       EXPECT_EQ(std::count(across->vertices.begin(), across->vertices.end(), ending->vertices[v]), 0);
+  }
+}
+
+// The nodes of fault f's walls on a horizon, each with its wall neighbours.
+std::map<std::size_t, std::set<std::size_t>> walls(const GridStack& grids, const HorizonGrid& g, std::int16_t f) {
+  std::map<std::size_t, std::set<std::size_t>> next;
+  for (std::uint32_t j = 0; j < grids.nj; ++j)
+    for (std::uint32_t i = 0; i < grids.ni; ++i) {
+      const std::size_t n = grids.node(i, j);
+      for (int e = 0; e < 4; ++e) {
+        if (g.edge_fault[n][e] != f) continue;
+        const std::size_t a = e == kAntiDiagonal ? grids.node(i + 1, j) : n;
+        const std::size_t b = e == kEast       ? grids.node(i + 1, j)
+                              : e == kNorth    ? grids.node(i, j + 1)
+                              : e == kDiagonal ? grids.node(i + 1, j + 1)
+                                               : grids.node(i, j + 1);
+        next[a].insert(b);
+        next[b].insert(a);
+      }
+    }
+  return next;
+}
+
+// With the paper's placement, f3's chain on each horizon runs from the box to a node of f1's chain,
+// which the mapper splits in three: one copy in each of the three fault blocks that meet there.
+TEST(FaultJunction, ModelA5ChainsEndOnTheOtherFaultsNodeInThreeCopies) {
+  if (!fs::exists(model_a5())) GTEST_SKIP() << "needs ../shared/data: absent";
+  const auto model = std::make_shared<const BasinModel>(gocad::read_gocad(model_a5()));
+  const auto f1 = static_cast<std::int16_t>(fault_index(*model, "f1"));
+  const auto f3 = static_cast<std::int16_t>(fault_index(*model, "f3"));
+  const auto unfolded = std::make_shared<const UnfoldedModel>(unfolding::unfold_harmonic(model, {}));
+  matching::MatchSettings placement;
+  placement.shared = false;
+  matching::MatchReport matched;
+  mapping::MapReport mapped;
+  const GridStack grids = mapping::map_to_3d(
+      matching::match_fault_paths(gridding::coons_grids(unfolded, {100, 100}), placement, matched), {}, mapped);
+  for (std::size_t h = 0; h + 1 < grids.horizons.size(); ++h) {  // f3 does not reach box_bottom
+    SCOPED_TRACE(model->horizons[h].name);
+    const HorizonGrid& g = grids.horizons[h];
+    const auto across = walls(grids, g, f1), ending = walls(grids, g, f3);
+    std::vector<std::size_t> ends;
+    for (const auto& [n, to] : ending) {
+      ASSERT_LE(to.size(), 2U);  // one chain
+      if (to.size() == 1) ends.push_back(n);
+    }
+    ASSERT_EQ(ends.size(), 2U);
+    const bool first_on_border = (g.flags[ends[0]] & kBorder) != 0;
+    const std::size_t border_end = first_on_border ? ends[0] : ends[1], junction = first_on_border ? ends[1] : ends[0];
+    EXPECT_TRUE(g.flags[border_end] & kBorder);
+    EXPECT_FALSE(g.flags[junction] & kBorder);
+    ASSERT_EQ(across.count(junction), 1U);
+    EXPECT_EQ(across.at(junction).size(), 2U);  // inside f1's chain, not at its end
+    const auto i = static_cast<std::uint32_t>(junction % grids.ni), j = static_cast<std::uint32_t>(junction / grids.ni);
+    ASSERT_EQ(node_copy_count(grids, g, i, j), 3);
+    const std::set<std::int32_t> blocks{copy_block(g, junction, 0), copy_block(g, junction, 1),
+                                        copy_block(g, junction, 2)};
+    EXPECT_EQ(blocks.size(), 3U);
+  }
+}
+
+// With the default placement the junction would have to move along f1 with its trace: on modelA5
+// it moves by more than 3 km between box_top and h3, which one grid line cannot follow.
+TEST(FaultJunction, ModelA5SharedPlacementRefusesTheMovingJunction) {
+  if (!fs::exists(model_a5())) GTEST_SKIP() << "needs ../shared/data: absent";
+  const auto model = std::make_shared<const BasinModel>(gocad::read_gocad(model_a5()));
+  const auto unfolded = std::make_shared<const UnfoldedModel>(unfolding::unfold_harmonic(model, {}));
+  matching::MatchReport matched;
+  try {
+    (void)matching::match_fault_paths(gridding::coons_grids(unfolded, {100, 100}), {}, matched);
+    FAIL() << "expected a refusal";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("horizon box_top: following the shared fault chains folds quad"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -53,7 +53,10 @@ std::vector<std::size_t> chain(const GridStack& grids, std::size_t h, std::int16
         next[b].push_back(a);
       }
     }
-  if (next.empty()) throw std::invalid_argument(where(grids, h, f) + ": the fault does not cut the horizon");
+  if (next.empty())
+    throw std::invalid_argument(where(grids, h, f) +
+                                ": the fault does not cut the horizon (it ends inside the model before it): fault "
+                                "bands need every fault on every horizon, not supported yet");
   std::vector<std::size_t> ends;
   for (const auto& [n, to] : next) {
     if (to.size() > 2)

@@ -48,8 +48,13 @@ class HorizonMatcher {
     cos_max_ = std::cos(rad);
   }
 
-  // The chain of nodes the path's crossings move, in path order.
-  std::vector<std::size_t> match(const Polyline2& path, bool ends_inside) {
+  // The chain of nodes the path's crossings move, in path order. A path that ends on another
+  // fault's ends at the node of that fault's chain (ends_on, matched before) next to its last
+  // node and nearest the junction, moved onto the junction (along the other fault's path, which
+  // the junction lies on) unless a quad around it would fold: its copies then fall in the blocks
+  // the two faults separate there.
+  std::vector<std::size_t> match(const Polyline2& path, bool ends_inside,
+                                 const std::vector<std::size_t>* ends_on = nullptr) {
     const auto& p = path.points;
     std::vector<Crossing> crossings;
     const std::uint32_t ni = grids_.ni;
@@ -97,7 +102,9 @@ class HorizonMatcher {
       else if (!((g_.flags[c.a] & kFaultPath) && (g_.flags[c.b] & kFaultPath)))
         ++report_.refused;  // (an edge whose ends are both on the path already is matched)
     }
-    if (!ends_inside) {
+    if (ends_on) {
+      end_on_junction(chain, *ends_on, p.back());
+    } else if (!ends_inside) {
       if (const auto n = onto_border(p.back())) append(*n);
     } else if (!chain.empty()) {  // the tip: the nearest free neighbour of the chain's end, if it can move
       std::size_t best = SIZE_MAX;
@@ -260,8 +267,41 @@ class HorizonMatcher {
       return false;
     }
     g_.flags[n] |= kFaultPath;
+    moved_from_[n] = old;
     ++report_.moved;
     return true;
+  }
+
+  // Ends the chain on the node of the other fault's chain next to its last node that can move onto
+  // the junction (it stays on the other fault's path, which the junction lies on). Where none can,
+  // because the chain's last node stands too close to the junction, that node goes back and the
+  // one before it tries (twice at most). Without a junction node the chain is left as it is.
+  void end_on_junction(std::vector<std::size_t>& chain, const std::vector<std::size_t>& other, const Vec2& junction) {
+    for (int attempt = 0; attempt < 3 && chain.size() > 1; ++attempt) {
+      std::vector<std::size_t> candidates;
+      for (const std::size_t n : neighbours(chain.back()))
+        if (std::find(other.begin(), other.end(), n) != other.end()) candidates.push_back(n);
+      std::stable_sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
+        return dist(g_.uv[a], junction) < dist(g_.uv[b], junction);
+      });
+      for (const std::size_t n : candidates) {
+        const Vec2 old = g_.uv[n];
+        g_.uv[n] = junction;
+        if (quads_valid(n)) {
+          chain.push_back(n);
+          return;
+        }
+        g_.uv[n] = old;
+      }
+      const std::size_t last = chain.back();
+      const auto from = moved_from_.find(last);
+      if (from == moved_from_.end()) return;
+      g_.uv[last] = from->second;
+      g_.flags[last] &= static_cast<std::uint8_t>(~kFaultPath);
+      moved_from_.erase(from);
+      --report_.moved;
+      chain.pop_back();
+    }
   }
 
   [[nodiscard]] bool quads_valid(std::size_t n) const {
@@ -291,6 +331,7 @@ class HorizonMatcher {
   MatchReport& report_;
   std::string where_;
   double cos_max_ = -1;
+  std::map<std::size_t, Vec2> moved_from_;  // where the nodes this matcher moved stood
 };
 
 }  // namespace
@@ -459,24 +500,41 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
   const std::size_t nh = out.horizons.size();
   auto where = [&](std::size_t h) { return "horizon " + model.horizons[h].name; };
   auto name = [&](std::int32_t f) { return model.faults.at(static_cast<std::size_t>(f)).name; };
-  for (std::size_t h = 0; h < nh; ++h)
-    for (const auto& path : unfolded.horizons[h].fault_paths)
-      if (path.ends_on != BorderTag::kNone) {
-        const Vec2& junction = path.path.points.back();
-        char buffer[96];
-        std::snprintf(buffer, sizeof buffer, " at uv (%.6g, %.6g)", junction[0], junction[1]);
-        throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " ends on fault " + name(path.ends_on) +
-                                    buffer + " (faults that meet): matchers.nearest does not match such a fault yet");
-      }
+  // A fault that ends on another is matched after it: its chain ends on the other's.
+  auto in_order = [](const std::vector<FaultPath>& paths) {
+    std::vector<const FaultPath*> order;
+    for (const auto& p : paths) order.push_back(&p);
+    std::stable_partition(order.begin(), order.end(),
+                          [](const FaultPath* p) { return p->ends_on == BorderTag::kNone; });
+    return order;
+  };
+  // The chain of a fault that ends on another must end on a node of the other's chain.
+  auto check_junction = [&](std::size_t h, const FaultPath& path, const std::vector<std::size_t>& chain,
+                            const std::vector<std::size_t>& other) {
+    if (std::find(other.begin(), other.end(), chain.back()) != other.end()) return;
+    const Vec2& junction = path.path.points.back();
+    char buffer[96];
+    std::snprintf(buffer, sizeof buffer, " at uv (%.6g, %.6g)", junction[0], junction[1]);
+    throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " ends on fault " + name(path.ends_on) +
+                                buffer +
+                                " but its chain of grid nodes does not reach that fault's: refine the grid (cells)");
+  };
   if (!settings.shared) {
     for (std::size_t h = 0; h < nh; ++h) {
       HorizonMatcher matcher(out, out.horizons[h], settings, report, where(h));
-      for (const auto& path : unfolded.horizons[h].fault_paths) {
-        const auto chain = matcher.match(path.path, path.ends_inside);
+      std::map<std::int32_t, std::vector<std::size_t>> chains;
+      for (const FaultPath* path : in_order(unfolded.horizons[h].fault_paths)) {
+        const auto other = chains.find(path->ends_on);
+        if (path->ends_on != BorderTag::kNone && other == chains.end())
+          throw std::invalid_argument(where(h) + ": fault " + name(path->fault) + " ends on fault " +
+                                      name(path->ends_on) + ", which ends on another fault too: not supported yet");
+        auto chain = matcher.match(path->path, path->ends_inside, other != chains.end() ? &other->second : nullptr);
         if (chain.size() < 2)
-          throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
+          throw std::invalid_argument(where(h) + ": fault " + name(path->fault) +
                                       " moved fewer than two grid nodes: refine the grid (cells)");
-        matcher.wall(chain, static_cast<std::int16_t>(path.fault), name(path.fault));
+        if (other != chains.end()) check_junction(h, *path, chain, other->second);
+        matcher.wall(chain, static_cast<std::int16_t>(path->fault), name(path->fault));
+        chains[path->fault] = std::move(chain);
       }
     }
     return out;
@@ -511,22 +569,46 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
     std::vector<double> fraction;
     Polyline2 path;  // the reference horizon's trace
   };
+  // A fault that ends on another is matched on the other's reference horizon, after it.
+  std::map<std::int32_t, std::int32_t> ends_on;
+  for (std::size_t h = 0; h < nh; ++h)
+    for (const auto& path : unfolded.horizons[h].fault_paths)
+      if (path.ends_on != BorderTag::kNone) ends_on[path.fault] = path.ends_on;
+  std::vector<std::int32_t> order;
+  for (const auto& [f, h] : reference)
+    if (!ends_on.count(f)) order.push_back(f);
+  for (const auto& [f, g] : ends_on) {
+    if (ends_on.count(g))
+      throw std::invalid_argument("fault " + name(f) + " ends on fault " + name(g) +
+                                  ", which ends on another fault too: not supported yet");
+    reference[f] = reference.at(g);
+    order.push_back(f);
+  }
   std::map<std::int32_t, Chain> chains;
   std::vector<HorizonGrid> scratch(nh);
-  for (const auto& [f, h] : reference) {
+  for (const std::int32_t f : order) {
+    const std::size_t h = reference.at(f);
     if (scratch[h].uv.empty()) scratch[h] = grids.horizons[h];
     HorizonMatcher matcher(out, scratch[h], settings, report, where(h));
+    const auto other = ends_on.count(f) ? chains.find(ends_on.at(f)) : chains.end();
+    bool found = false;
     for (const auto& path : unfolded.horizons[h].fault_paths) {
       if (path.fault != f) continue;
+      found = true;
       Chain c;
-      c.nodes = matcher.match(path.path, path.ends_inside);
+      c.nodes = matcher.match(path.path, path.ends_inside, other != chains.end() ? &other->second.nodes : nullptr);
       if (c.nodes.size() < 2)
         throw std::invalid_argument(where(h) + ": fault " + name(f) +
                                     " moved fewer than two grid nodes: refine the grid (cells)");
+      if (other != chains.end()) check_junction(h, path, c.nodes, other->second.nodes);
       c.fraction = HorizonMatcher::fractions(c.nodes, scratch[h], path.path);
       c.path = path.path;
       chains[f] = std::move(c);
     }
+    if (!found)
+      throw std::invalid_argument(where(h) + ": fault " + name(f) + " ends on fault " + name(ends_on.at(f)) +
+                                  " but does not cut this horizon, where that fault's chain is matched: not "
+                                  "supported yet (try placement: per_horizon)");
   }
   report.moved = 0;
   FollowSolver solver;
@@ -536,10 +618,12 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
     for (const auto& path : unfolded.horizons[h].fault_paths) {
       const Chain& c = chains.at(path.fault);
       if (!path.ends_inside) {
-        const Polyline2 own = oriented_like(path.path, c.path);
+        const bool junction = path.ends_on != BorderTag::kNone;  // the chain's last node is the other fault's
+        const Polyline2 own = junction ? path.path : oriented_like(path.path, c.path);
         // Each end stays on its side of the box: a border node cannot pass a corner.
         for (const auto& [node, end] :
              {std::pair{c.nodes.front(), own.points.front()}, std::pair{c.nodes.back(), own.points.back()}}) {
+          if (junction && node == c.nodes.back()) continue;
           const int from = side_of(grids, node);
           const std::size_t near = nearest_border_node(grids, grids.horizons[h], end);
           if (near != node && (grids.horizons[h].flags[near] & kCorner))
@@ -555,7 +639,10 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
                                         ": placement shared cannot follow it round a corner; not supported yet "
                                         "(try other cells, or placement: per_horizon)");
         }
-        matcher.place(c.nodes, c.fraction, own);
+        if (junction)  // the other fault's node stays where its own chain put it
+          matcher.place({c.nodes.begin(), c.nodes.end() - 1}, {c.fraction.begin(), c.fraction.end() - 1}, own);
+        else
+          matcher.place(c.nodes, c.fraction, own);
         matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
         continue;
       }
