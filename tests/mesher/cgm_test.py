@@ -308,13 +308,21 @@ class Mesher(unittest.TestCase):
 
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
-            # Sewn and flattened (test_fault_junction), then refused where f3's chain should end on f1's.
-            "modelA5": ([], "stage 'match' (matchers.nearest) failed: horizon box_top: fault f3 ends on fault f1 at uv",
-                        "(faults that meet): matchers.nearest does not match such a fault yet"),
+            # f3 ends on f1: sewn, flattened and matched (test_fault_junction). With the default placement
+            # the junction moves 3 km along f1 between horizons, which one grid line cannot follow.
+            "modelA5": ([], "stage 'match' (matchers.nearest) failed: horizon box_top: following the shared fault "
+                        "chains folds quad", "try other cells, or placement: per_horizon"),
+            # With per_horizon the grids follow, and the fault bands name what they lack: f3 ends inside the
+            # model above its bottom horizon.
+            "modelA5 per_horizon": (["--set", "match.placement=per_horizon"],
+                                    "stage 'assemble' (assemblers.columns) failed: fault f3 on horizon box_bottom: "
+                                    "the fault does not cut the horizon (it ends inside the model before it)",
+                                    "not supported yet"),
         }
         for name, (args, message, tail) in cases.items():
-            out = self.tmp / f"{name}.vtu"
-            r = subprocess.run([BIN, "mesh", str(self.ringmesh(name)), str(out), *args], capture_output=True, text=True)
+            out = self.tmp / f"{name.split()[0]}.vtu"
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh(name.split()[0])), str(out), *args], capture_output=True,
+                               text=True)
             self.assertEqual(r.returncode, 1, name)
             self.assertIn(message, r.stderr, name)
             self.assertIn(tail, r.stderr, name)
