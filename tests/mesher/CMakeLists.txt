@@ -10,7 +10,7 @@ basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands)
 # its kernel), and what the bands' pyramids must not cross.
 basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp triangle_obstacles_test.cpp LIBRARIES
                     basinmesh_assembly_core)
-# Faults that meet: modelA5's horizons, where f3 ends on f1, sewn and flattened one-to-one, and
-# f3's grid chains ending on f1's.
-basinmesh_add_gtest(fault_junction SOURCES fault_junction_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core
+# Faults that meet: a horizon built by hand and modelA5's, where f3 ends on f1, sewn and flattened
+# one-to-one, and f3's grid chains ending on f1's.
+basinmesh_add_gtest(fault_junction SOURCES horizon_sewing_test.cpp fault_junction_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core
                     basinmesh_coons_core basinmesh_match_core basinmesh_map_core)
