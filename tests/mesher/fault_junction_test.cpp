@@ -7,6 +7,7 @@
 #include <gocad_reader.hpp>
 #include <harmonic_unfolding.hpp>
 #include <matched_nodes.hpp>
+#include <refusal.hpp>
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,6 @@
 #include <filesystem>
 #include <map>
 #include <set>
-#include <stdexcept>
 
 namespace basinmesh {
 namespace {
@@ -158,14 +158,11 @@ TEST(FaultJunction, ModelA5SharedPlacementRefusesTheMovingJunction) {
   const auto model = std::make_shared<const BasinModel>(gocad::read_gocad(model_a5()));
   const auto unfolded = std::make_shared<const UnfoldedModel>(unfolding::unfold_harmonic(model, {}));
   matching::MatchReport matched;
-  try {
-    (void)matching::match_fault_paths(gridding::coons_grids(unfolded, {100, 100}), {}, matched);
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("horizon box_top: following the shared fault chains folds quad"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string refusal = test::refusal_of([&] {
+    return matching::match_fault_paths(gridding::coons_grids(unfolded, {100, 100}), {}, matched);
+  });
+  EXPECT_NE(refusal.find("horizon box_top: following the shared fault chains folds quad"), std::string::npos)
+      << refusal;
 }
 
 TEST(FaultJunction, SharedFaultPathsRefuseFaultsThatMeet) {
@@ -173,14 +170,9 @@ TEST(FaultJunction, SharedFaultPathsRefuseFaultsThatMeet) {
   const auto model = std::make_shared<const BasinModel>(gocad::read_gocad(model_a5()));
   unfolding::HarmonicSettings settings;
   settings.shared_fault_paths = true;
-  try {
-    (void)unfolding::unfold_harmonic(model, settings);
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "horizon box_top: fault f3 ends on fault f1: fault_paths: shared does not place faults that meet yet "
-                 "(use own)");
-  }
+  EXPECT_EQ(test::refusal_of([&] { return unfolding::unfold_harmonic(model, settings); }),
+            "horizon box_top: fault f3 ends on fault f1: fault_paths: shared does not place faults that meet yet "
+            "(use own)");
 }
 
 }  // namespace

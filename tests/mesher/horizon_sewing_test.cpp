@@ -3,12 +3,12 @@
 // which ends on f1 at the origin. Each piece has its own vertices; the faults' throws put B1
 // 0.1 and B2 0.2 below A, so every lip lies apart in 3D.
 #include <horizon_sewing.hpp>
+#include <refusal.hpp>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace basinmesh {
 namespace {
@@ -89,14 +89,11 @@ TEST(HorizonSewing, AFaultEndingOnAnotherEndsOnItsPath) {
 TEST(HorizonSewing, ThreeLipsWithoutAJunctionAreRefused) {
   Surface s;
   build(s, {SurfaceRole::boundary, 0});  // B1 and B2 apart along y = 0, but no fault there
-  try {
-    (void)unfolding::sew_horizon(s, "horizon H", {"f1", "f3"});
-    FAIL() << "expected a refusal";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "horizon H: fault f1 leaves 3 lips on the horizon that are not one whole lip and one cut where a "
-                 "single other fault ends on it: not supported yet");
-  }
+  EXPECT_EQ(test::refusal_of([&] {
+              return unfolding::sew_horizon(s, "horizon H", {"f1", "f3"});
+            }),
+            "horizon H: fault f1 leaves 3 lips on the horizon that are not one whole lip and one cut where a "
+            "single other fault ends on it: not supported yet");
 }
 
 }  // namespace

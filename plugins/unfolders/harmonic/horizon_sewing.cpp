@@ -102,32 +102,17 @@ struct Lip {
   std::vector<Edge> edges;  // edges[k] joins vertices k and k+1, as the mesh orients it
 };
 
+// The lip along a run of border edges, in the run's direction or reversed. A run may be two
+// runs end to end that meet where another fault ends on this one (the first's end and the
+// second's start lie on that fault's two lips, united when it is sewn): the lip then lists the
+// first's end for both.
 Lip lip_from(const Soup& soup, const std::vector<std::size_t>& run, bool reversed) {
   Lip lip;
-  if (!reversed) {
-    lip.vertices.push_back(soup.border[run.front()].edge.first);
-    for (const std::size_t e : run) {
-      lip.vertices.push_back(soup.border[e].edge.second);
-      lip.edges.push_back(soup.border[e].edge);
-    }
-  } else {
-    lip.vertices.push_back(soup.border[run.back()].edge.second);
-    for (auto it = run.rbegin(); it != run.rend(); ++it) {
-      lip.vertices.push_back(soup.border[*it].edge.first);
-      lip.edges.push_back(soup.border[*it].edge);
-    }
+  lip.vertices.push_back(soup.border[run.front()].edge.first);
+  for (const std::size_t e : run) {
+    lip.vertices.push_back(soup.border[e].edge.second);
+    lip.edges.push_back(soup.border[e].edge);
   }
-  return lip;
-}
-
-// Two runs of one fault that meet where another fault ends on it (first's end and second's
-// start lie at that fault's two lips, united when it is sewn), as one lip, reversed if asked.
-Lip join(const Soup& soup, const std::vector<std::size_t>& first, const std::vector<std::size_t>& second,
-         bool reversed) {
-  Lip lip = lip_from(soup, first, false);
-  const Lip rest = lip_from(soup, second, false);
-  lip.vertices.insert(lip.vertices.end(), rest.vertices.begin() + 1, rest.vertices.end());
-  lip.edges.insert(lip.edges.end(), rest.edges.begin(), rest.edges.end());
   if (reversed) {
     std::reverse(lip.vertices.begin(), lip.vertices.end());
     std::reverse(lip.edges.begin(), lip.edges.end());
@@ -135,8 +120,8 @@ Lip join(const Soup& soup, const std::vector<std::size_t>& first, const std::vec
   return lip;
 }
 
-// A lip joined from two runs lists one vertex where the runs meet, so lengths (and positions,
-// in LipZipper::insert) come from the edges themselves.
+// A lip from two runs lists one vertex where they meet, so lengths (and positions, in
+// LipZipper::insert) come from the edges themselves.
 std::vector<double> arc_length(const Soup& soup, const Lip& lip) {
   std::vector<double> t(lip.vertices.size(), 0.0);
   for (std::size_t k = 1; k < t.size(); ++k)
@@ -339,7 +324,9 @@ SewnHorizon sew_horizon(const Surface& surface, const std::string& where, const 
                                     " leaves 3 lips on the horizon that are not one whole lip and one cut where a "
                                     "single other fault ends on it: not supported yet");
       p = lip_from(soup, list[whole].edges, false);
-      q = join(soup, list[ending].edges, list[starting].edges, true);
+      std::vector<std::size_t> cut = list[ending].edges;
+      cut.insert(cut.end(), list[starting].edges.begin(), list[starting].edges.end());
+      q = lip_from(soup, cut, true);
     } else if (list.size() == 1) {  // ending inside: one run out to the tip and back
       const auto& run = list[0].edges;
       const Vec3& a = soup.xyz[soup.border[run.front()].edge.first];
