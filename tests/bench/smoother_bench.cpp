@@ -97,7 +97,7 @@ void BM_MultigridSetup(benchmark::State& state) {
   const HorizonSystem& s = problem(static_cast<std::uint32_t>(state.range(0)), Weights::cotangent).system;
   const LargeBlockReuse reuse;
   for (auto _ : state) {
-    StructuredMultigrid mg(s.stencil);
+    StructuredMultigrid mg(s.stencil, s.symmetric);
     benchmark::DoNotOptimize(mg.levels());
   }
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace basinmesh::smoothing {
 namespace {
@@ -200,13 +201,19 @@ GridStencil galerkin(const GridStencil& fine, const std::vector<Interpolation>& 
   return coarse;
 }
 
-// A level's operator as the smoother reads it: the rows divided by their centre, so that a
-// Gauss-Seidel update is one multiply-add away from its neighbour's (no division on the chain),
-// in single precision, which halves the memory traffic; only the preconditioner sees it (the
-// outer iteration uses the double-precision operator).
-struct SmoothingRow {
+// A level's operator as the smoother reads it, in single precision, which halves the memory
+// traffic (only the preconditioner sees it; the outer iteration uses the double-precision one).
+// Any matrix: every row whole.
+struct FullRow {
   float centre = 1, inverse = 1;
-  std::array<float, 8> scaled{};  // a_d / centre, directions E NE N NW W SW S SE
+  std::array<float, 8> a{};  // directions E NE N NW W SW S SE
+};
+// A symmetric matrix: a row keeps E NE N NW; its W SW S SE are those of the neighbours there
+// (a_uv = a_vu), in rows a sweep has just read: 24 bytes a node instead of 40, on a pass that
+// memory bandwidth bounds.
+struct HalfRow {
+  float centre = 1, inverse = 1;
+  std::array<float, 4> a{};  // E NE N NW
 };
 
 // Below this many nodes the coarse problem is solved directly (dense, fast at this size).
@@ -219,45 +226,77 @@ struct StructuredMultigrid::Hierarchy {
     std::uint32_t ni = 0, nj = 0;
     std::size_t stride = 0;
     std::array<std::ptrdiff_t, 8> offset{};
-    LargeVector<SmoothingRow> a;
+    LargeVector<FullRow> full;  // the rows: one of the two, by the matrix's symmetry
+    LargeVector<HalfRow> half;
     std::vector<std::uint8_t> free;
     GridField rhs, solution;            // unused on level 0 (the caller's vectors)
     std::vector<Interpolation> ci, cj;  // this level's columns and rows from the next coarser level
     LargeVector<Weights4> weight;       // and the prolongation weights of its nodes
 
-    explicit Level(const GridStencil& s) : ni(s.ni), nj(s.nj), stride(s.stride()), a(s.size()), free(s.free) {
+    Level(const GridStencil& s, bool symmetric) : ni(s.ni), nj(s.nj), stride(s.stride()), free(s.free) {
       for (int d = 0; d < 8; ++d) offset[d] = s.offset(d);
+      if (symmetric)
+        fill(s, half);
+      else
+        fill(s, full);
+    }
+    template <class Row>
+    void fill(const GridStencil& s, LargeVector<Row>& a) {
+      a.resize(s.size());
       for (std::size_t v = 0; v < s.size(); ++v) {
         if (!free[v]) continue;
         a[v].centre = static_cast<float>(s.a[v][0]);
-        const double inverse = 1 / s.a[v][0];
-        a[v].inverse = static_cast<float>(inverse);
-        for (int d = 0; d < 8; ++d) a[v].scaled[d] = static_cast<float>(s.a[v][1 + d] * inverse);
+        a[v].inverse = static_cast<float>(1 / s.a[v][0]);
+        for (std::size_t d = 0; d < a[v].a.size(); ++d) a[v].a[d] = static_cast<float>(s.a[v][1 + d]);
       }
     }
+    template <class Row>
+    [[nodiscard]] const LargeVector<Row>& rows() const {
+      if constexpr (std::is_same_v<Row, HalfRow>)
+        return half;
+      else
+        return full;
+    }
     [[nodiscard]] std::size_t row(std::uint32_t j) const { return (j + 1) * stride + 1; }
+    [[nodiscard]] std::size_t neighbour(std::size_t v, int d) const {
+      return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset[d]);
+    }
+    // a_d of node v (d a constant once the loops over directions are unrolled).
+    template <class Row>
+    [[nodiscard]] double coefficient(std::size_t v, int d) const {
+      const auto& a = rows<Row>();
+      if constexpr (std::is_same_v<Row, HalfRow>)
+        return d < 4 ? a[v].a[static_cast<std::size_t>(d)] : a[neighbour(v, d)].a[static_cast<std::size_t>(d - 4)];
+      else
+        return a[v].a[static_cast<std::size_t>(d)];
+    }
 
-    // Sum of scaled[d] x[v + offset[d]] over the directions in `order`.
-    template <std::size_t N>
+    // Sum of a_d x[v + offset[d]] over the directions in `order`.
+    template <class Row, std::size_t N>
     Pair sum(std::size_t v, const GridField& x, const std::array<int, N>& order) const {
       double s0 = 0, s1 = 0;
 #pragma GCC unroll 8
       for (const int d : order) {
-        const Pair& n = x[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset[d])];
-        s0 += static_cast<double>(a[v].scaled[d]) * n[0];
-        s1 += static_cast<double>(a[v].scaled[d]) * n[1];
+        const Pair& n = x[neighbour(v, d)];
+        const double c = coefficient<Row>(v, d);
+        s0 += c * n[0];
+        s1 += c * n[1];
       }
       return {s0, s1};
     }
+    // x_v from the sum s over the other directions and x in direction `last`, the one updated
+    // just before: one multiply-add away from it (no division on the chain).
+    template <class Row>
     void update(std::size_t v, const GridField& b, GridField& x, const Pair& s, int last) const {
-      const double w = a[v].scaled[last], inv = a[v].inverse;
-      const Pair& n = x[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(v) + offset[last])];
-      x[v] = {b[v][0] * inv - s[0] - w * n[0], b[v][1] * inv - s[1] - w * n[1]};
+      const double inv = rows<Row>()[v].inverse, w = coefficient<Row>(v, last) * inv;
+      const Pair& n = x[neighbour(v, last)];
+      x[v] = {(b[v][0] - s[0]) * inv - w * n[0], (b[v][1] - s[1]) * inv - w * n[1]};
     }
 
     // Forward Gauss-Seidel from x = 0 (only the nodes already updated, W, SW, S, SE, count), and
     // the residual b - A x restricted to the coarser level's right-hand side (P^T r) one row
     // behind it, while the rows it reads are still in cache: one pass over the level, not two.
+    template <class Row>
     void sweep_and_restrict(const GridField& b, GridField& x, Level& coarse) const {
       std::fill(coarse.rhs.begin(), coarse.rhs.end(), Pair{0, 0});
       for (std::uint32_t j = 0; j <= nj; ++j) {
@@ -267,20 +306,21 @@ struct StructuredMultigrid::Hierarchy {
               x[v] = {0, 0};
               continue;
             }
-            update(v, b, x, sum(v, x, std::array<int, 3>{5, 6, 7}), 4);
+            update<Row>(v, b, x, sum<Row>(v, x, std::array<int, 3>{5, 6, 7}), 4);
           }
-        if (j > 0) restrict_row(j - 1, b, x, coarse);
+        if (j > 0) restrict_row<Row>(j - 1, b, x, coarse);
       }
     }
     // Row j of P^T (b - A x) added to the coarser level's right-hand side.
+    template <class Row>
     void restrict_row(std::uint32_t j, const GridField& b, const GridField& x, Level& coarse) const {
       const Interpolation& y = cj[j];
       for (std::uint32_t i = 0; i < ni; ++i) {
         const std::size_t v = row(j) + i;
         if (!free[v]) continue;
-        const Pair s = sum(v, x, std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
-        const double c = a[v].centre;
-        const Pair r{b[v][0] - c * (x[v][0] + s[0]), b[v][1] - c * (x[v][1] + s[1])};
+        const Pair s = sum<Row>(v, x, std::array<int, 8>{0, 1, 2, 3, 4, 5, 6, 7});
+        const double c = rows<Row>()[v].centre;
+        const Pair r{b[v][0] - c * x[v][0] - s[0], b[v][1] - c * x[v][1] - s[1]};
         const Interpolation& xi = ci[i];
         const std::array<std::size_t, 4> to{y.p0 * coarse.stride + xi.p0, y.p0 * coarse.stride + xi.p1,
                                             y.p1 * coarse.stride + xi.p0, y.p1 * coarse.stride + xi.p1};
@@ -310,46 +350,61 @@ struct StructuredMultigrid::Hierarchy {
       }
     }
     // The correction prolonged and a backward Gauss-Seidel sweep, in one pass: row j is smoothed
-    // once the row below it has its correction.
-    void correct_and_sweep_back(const Level& coarse, const GridField& b, GridField& x) const {
+    // once the row below it has its correction. Returns <b, x>, summed as each node gets its
+    // final value (conjugate gradients need it, and b is in cache here).
+    template <class Row>
+    Pair correct_and_sweep_back(const Level& coarse, const GridField& b, GridField& x) const {
+      Pair bx{0, 0};
       prolong_row(nj - 1, coarse, x);
       for (std::uint32_t j = nj; j-- > 0;) {
         if (j > 0) prolong_row(j - 1, coarse, x);
         for (std::size_t first = row(j), v = first + ni; v-- > first;)
-          if (free[v]) update(v, b, x, sum(v, x, std::array<int, 7>{1, 2, 3, 4, 5, 6, 7}), 0);
+          if (free[v]) {
+            update<Row>(v, b, x, sum<Row>(v, x, std::array<int, 7>{1, 2, 3, 4, 5, 6, 7}), 0);
+            bx[0] += b[v][0] * x[v][0];
+            bx[1] += b[v][1] * x[v][1];
+          }
       }
+      return bx;
     }
   };
   std::vector<Level> levels;
+  bool symmetric = true;
   std::vector<std::size_t> unknowns;                                 // the coarsest level's free nodes
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> coarsest;  // exact, even if singular
 
-  void cycle(std::size_t l, const GridField& b, GridField& x) {
+  // x = M^-1 b on level l; returns <b, x>.
+  template <class Row>
+  Pair cycle(std::size_t l, const GridField& b, GridField& x) {
     Level& level = levels[l];
     if (l + 1 == levels.size()) {
       std::fill(x.begin(), x.end(), Pair{0, 0});
-      if (unknowns.empty()) return;  // a thin grid's coarsest level may have every node fixed
+      if (unknowns.empty()) return {0, 0};  // a thin grid's coarsest level may have every node fixed
       Eigen::MatrixXd rhs(static_cast<Eigen::Index>(unknowns.size()), 2);
       for (std::size_t u = 0; u < unknowns.size(); ++u)
         for (int c = 0; c < 2; ++c) rhs(static_cast<Eigen::Index>(u), c) = b[unknowns[u]][c];
       const Eigen::MatrixXd solution = coarsest.solve(rhs);
       for (std::size_t u = 0; u < unknowns.size(); ++u)
         for (int c = 0; c < 2; ++c) x[unknowns[u]][c] = solution(static_cast<Eigen::Index>(u), c);
-      return;
+      Pair bx{0, 0};
+      for (const std::size_t v : unknowns)
+        for (int c = 0; c < 2; ++c) bx[c] += b[v][c] * x[v][c];
+      return bx;
     }
     Level& coarse = levels[l + 1];
-    level.sweep_and_restrict(b, x, coarse);
-    cycle(l + 1, coarse.rhs, coarse.solution);
-    level.correct_and_sweep_back(coarse, b, x);
+    level.sweep_and_restrict<Row>(b, x, coarse);
+    cycle<Row>(l + 1, coarse.rhs, coarse.solution);
+    return level.correct_and_sweep_back<Row>(coarse, b, x);
   }
 };
 
-StructuredMultigrid::StructuredMultigrid(const GridStencil& fine) : h_(std::make_unique<Hierarchy>()) {
+StructuredMultigrid::StructuredMultigrid(const GridStencil& fine, bool symmetric) : h_(std::make_unique<Hierarchy>()) {
+  h_->symmetric = symmetric;
   GridStencil coarser;  // the Galerkin operator of the level being built (the fine one is not copied)
   const GridStencil* current_ = &fine;
   for (;;) {
     const GridStencil& current = *current_;
-    Hierarchy::Level level(current);
+    Hierarchy::Level level(current, symmetric);
     if (!h_->levels.empty()) {
       level.rhs = current.field();
       level.solution = current.field();
@@ -393,7 +448,9 @@ StructuredMultigrid::~StructuredMultigrid() = default;
 
 std::size_t StructuredMultigrid::levels() const { return h_->levels.size(); }
 
-void StructuredMultigrid::precondition(const GridField& r, GridField& z) { h_->cycle(0, r, z); }
+Pair StructuredMultigrid::precondition(const GridField& r, GridField& z) {
+  return h_->symmetric ? h_->cycle<HalfRow>(0, r, z) : h_->cycle<FullRow>(0, r, z);
+}
 
 namespace {
 
@@ -430,9 +487,13 @@ struct Outer {
   Pair truth{};  // the squared true residual of each column, when done
   GridField scratch;
 
+  // Whether the recurrence says a column that is not done has converged.
+  [[nodiscard]] bool claims(const Pair& claimed) const {
+    return (!done[0] && claimed[0] <= target[0]) || (!done[1] && claimed[1] <= target[1]);
+  }
   // When a column's recurrence says it has converged: true residual, kept in r if it has not.
   bool check(const Pair& claimed, GridField& r) {
-    if ((done[0] || claimed[0] > target[0]) && (done[1] || claimed[1] > target[1])) return false;
+    if (!claims(claimed)) return false;
     if (scratch.empty()) scratch = a.field();
     const Pair now = residual(a, b, x, scratch);
     for (int c = 0; c < 2; ++c) {
@@ -448,25 +509,44 @@ struct Outer {
   }
 };
 
+// r -= alpha q per column; returns the squared norms of the new r.
+Pair step_residual(GridField& r, const GridField& q, const Pair& alpha) {
+  Pair rr{0, 0};
+  for (std::size_t v = 0; v < r.size(); ++v)
+    for (int c = 0; c < 2; ++c) {
+      r[v][c] -= alpha[c] * q[v][c];
+      rr[c] += r[v][c] * r[v][c];
+    }
+  return rr;
+}
+
+// Preconditioned CG. x += alpha p waits for the pass that updates p, which reads p anyway, unless
+// the residual says a column has converged (the check needs x).
 void conjugate_gradients(StructuredMultigrid& mg, Outer& o, GridField& r, int max_iterations, MultigridResult& result) {
   GridField z = o.a.field(), p, q = o.a.field();
-  mg.precondition(r, z);
-  Pair rz = dot(r, z);
+  Pair rz = mg.precondition(r, z);
   p = z;
   for (int it = 1; it <= max_iterations; ++it) {
     const Pair pq = multiply(o.a, p, q);
     Pair alpha{};
     for (int c = 0; c < 2; ++c) alpha[c] = o.done[c] ? 0 : ratio(rz[c], pq[c]);
-    const Pair rr = step(o.x, p, r, q, alpha);
+    const Pair rr = step_residual(r, q, alpha);
     result.iterations = static_cast<std::size_t>(it);
-    if (o.check(rr, r)) return;
-    mg.precondition(r, z);
-    const Pair next = dot(r, z);
+    if (o.claims(rr)) {
+      for (std::size_t v = 0; v < p.size(); ++v)
+        for (int c = 0; c < 2; ++c) o.x[v][c] += alpha[c] * p[v][c];
+      alpha = {0, 0};
+      if (o.check(rr, r)) return;
+    }
+    const Pair next = mg.precondition(r, z);
     Pair beta{};
     for (int c = 0; c < 2; ++c) beta[c] = o.done[c] ? 0 : ratio(next[c], rz[c]);
     rz = next;
     for (std::size_t v = 0; v < p.size(); ++v)
-      for (int c = 0; c < 2; ++c) p[v][c] = z[v][c] + beta[c] * p[v][c];
+      for (int c = 0; c < 2; ++c) {
+        o.x[v][c] += alpha[c] * p[v][c];
+        p[v][c] = z[v][c] + beta[c] * p[v][c];
+      }
   }
 }
 
@@ -513,7 +593,7 @@ MultigridResult solve_multigrid(const GridStencil& a, const GridField& b, GridFi
     o.truth[c] = r0[c];
   }
   if (!o.done[0] || !o.done[1]) {
-    StructuredMultigrid mg(a);
+    StructuredMultigrid mg(a, settings.symmetric);
     result.levels = mg.levels();
     if (settings.symmetric)
       conjugate_gradients(mg, o, r, settings.max_iterations, result);

@@ -32,14 +32,15 @@ struct MultigridResult {
 
 class StructuredMultigrid {
  public:
-  explicit StructuredMultigrid(const GridStencil& fine);
+  // symmetric: A is (the smoother then stores half of each row, conjugate gradients need M symmetric).
+  StructuredMultigrid(const GridStencil& fine, bool symmetric);
   ~StructuredMultigrid();
   StructuredMultigrid(const StructuredMultigrid&) = delete;
   StructuredMultigrid& operator=(const StructuredMultigrid&) = delete;
 
   // z = M^-1 r: one V(1,1)-cycle from zero, forward Gauss-Seidel going down and backward going
-  // up, so that M is symmetric when A is (conjugate gradients need that).
-  void precondition(const GridField& r, GridField& z);
+  // up, so that M is symmetric when A is (conjugate gradients need that). Returns <r, z>.
+  Pair precondition(const GridField& r, GridField& z);
   [[nodiscard]] std::size_t levels() const;
 
  private:
