@@ -543,7 +543,8 @@ class FaultBands(unittest.TestCase):
         r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "match.placement=per_horizon",
                             "--set", "grid.cells=[50,50]"], capture_output=True, text=True)
         self.assertEqual(r.returncode, 1, r.stderr)
-        self.assertIn("fault F1fault: two of its lips cross", r.stderr)
+        self.assertIn("fault F1fault: the lip of horizon H2b_horizon on its left crosses that of H1b_horizon on its "
+                      "right near (", r.stderr)
         self.assertIn("not supported yet", r.stderr)
         self.assertFalse(out.exists())
 

@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -385,9 +386,14 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
             throw std::invalid_argument(where(grids, h, static_cast<std::int16_t>(f)) +
                                         ": its trace turns back along the strike, not supported in fault bands yet");
       }
-    // P above Q where they overlap along the strike; lips that cross are refused.
-    auto above = [&](const std::vector<std::int64_t>& p, const std::vector<std::int64_t>& q) {
+    // The left lip of horizon l above the right lip of horizon r where they overlap along the
+    // strike; lips that cross are refused, with where the first crossing is.
+    auto above = [&](std::size_t l, std::size_t r) {
+      const auto& p = fault_lips[l].point[0];
+      const auto& q = fault_lips[r].point[1];
       int up = 0, down = 0;
+      std::optional<Vec3> crossing;  // the first point of p past a change of order
+      int last = 0;
       for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1}, std::tuple{&q, &p, -1}})
         for (const auto v : *x) {
           bool inside = false;
@@ -397,21 +403,28 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
           const double d = sign * (pv[2] - z);
           up += d > tolerance;
           down += d < -tolerance;
+          const int now = d > tolerance ? 1 : d < -tolerance ? -1 : 0;
+          if (sign == 1 && now != 0) {
+            if (last != 0 && now != last && !crossing) crossing = pv;
+            last = now;
+          }
         }
       if (up > 0 && down > 0) {
-        char buffer[160];
-        std::snprintf(buffer, sizeof buffer, ": two of its lips cross (%d points above, %d below)", up, down);
-        throw std::invalid_argument(
-            "fault " + grids.model->faults[f].name + buffer +
-            " (the throw changes by more than a layer along the fault); fault bands need lips that keep "
-            "their order, not supported yet");
+        char at[120] = "";
+        if (crossing)
+          std::snprintf(at, sizeof at, " near (%.0f, %.0f, %.0f)", (*crossing)[0], (*crossing)[1], (*crossing)[2]);
+        throw std::invalid_argument("fault " + grids.model->faults[f].name + ": the lip of horizon " +
+                                    grids.model->horizons[l].name + " on its left crosses that of " +
+                                    grids.model->horizons[r].name + " on its right" + at +
+                                    " (the throw changes by more than a layer along the fault); fault bands need "
+                                    "lips that keep their order, not supported yet");
       }
       return down == 0;
     };
     std::vector<std::pair<std::size_t, int>> order;  // (horizon, side) from the top of the fault down
     std::size_t l = 0, r = 0;
     while (l < nh || r < nh) {
-      if (r == nh || (l < nh && above(fault_lips[l].point[0], fault_lips[r].point[1])))
+      if (r == nh || (l < nh && above(l, r)))
         order.emplace_back(l++, 0);
       else
         order.emplace_back(r++, 1);
