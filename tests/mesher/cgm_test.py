@@ -496,6 +496,34 @@ class FaultBands(unittest.TestCase):
         self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
         self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
 
+    def test_bands_orthogonality_optimizer_on_model_a4(self):
+        """The same on modelA4, which the bands mesh since its crossing lips are rebuilt: columns'
+        tilt P95 under 10 degrees and better than without the optimizer, the worst quad better, no
+        cell inverted, the box volume. The optimizer trades a little of the typical quad's
+        orthogonality for the columns there (P5 0.988 -> 0.984, mean 0.9875 -> 0.9870), which
+        this test records rather than hides."""
+        model = self.ringmesh("modelA4")
+        text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text() + (
+            "  report:        { type: writers.quality, in: { report: quality.report }, params: { path: report.json } }\n")
+        metrics = {}
+        for skip in ([], ["--skip", "orthogonalize"]):
+            out = self.tmp / f"a4{len(skip)}.vtu"
+            report = self.tmp / f"a4{len(skip)}.json"
+            r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
+                              f"report.path={report}", *skip)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.check(out, BOX_VOLUME, 1e-3)
+            quality = json.loads(report.read_text())
+            self.assertEqual(quality["scalars"]["inverted_cells"], 0)
+            metrics[bool(skip)] = {m["name"]: m for m in quality["metrics"]}
+        plain, optimised = metrics[True], metrics[False]
+        self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"])
+        self.assertLess(optimised["column_tilt"]["mean"], 0.8 * plain["column_tilt"]["mean"])
+        self.assertLess(optimised["column_tilt"]["p95"], 0.9 * plain["column_tilt"]["p95"])
+        self.assertLess(optimised["column_tilt"]["p95"], 10)
+        self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
+        self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
+
     def test_orthogonality_optimizer_with_shared_placement_keeps_the_cut_cells(self):
         """With placement shared the assembler cuts the cells beside a fault path in ways the
         objective does not see: fault_neighbours auto keeps those nodes fixed there. On modelA4 at
@@ -536,17 +564,23 @@ class FaultBands(unittest.TestCase):
                       "tetgenmesh::addsteiner4recoversegment(tetgenmesh::face*, int): Assertion `0' failed.", r.stderr)
         self.assertFalse(out.exists())
 
-    def test_bands_refuse_lips_that_cross(self):
-        # modelA4's F1 ends inside the model and its throw grows by more than a layer along it: the
-        # lip of H1b on one side crosses that of H2b on the other. Refused, nothing written.
-        out = self.tmp / "a4.vtu"
-        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "match.placement=per_horizon",
-                            "--set", "grid.cells=[50,50]"], capture_output=True, text=True)
-        self.assertEqual(r.returncode, 1, r.stderr)
-        self.assertIn("fault F1fault: the lip of horizon H2b_horizon on its left crosses that of H1b_horizon on its "
-                      "right near (", r.stderr)
-        self.assertIn("not supported yet", r.stderr)
-        self.assertFalse(out.exists())
+    def test_bands_mesh_lips_that_cross(self):
+        """modelA4's F1 ends inside the model and its throw grows past a layer's thickness along it:
+        the lip of H2b on one side crosses that of H1b on the other (and F2's lips cross twice). The
+        fault is rebuilt with a point where the lips cross, F1's tip line closed along its length,
+        and the cells the fault passes through found in 3D: valid, conforming, the box's volume, at
+        50 x 50 and 100 x 100 (TetGen failed on the bands before, and earlier still they were
+        refused)."""
+        for cells in (50, 100):
+            out = self.tmp / f"a4-{cells}.vtu"
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set",
+                                "match.placement=per_horizon", "--set", f"grid.cells=[{cells},{cells}]"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("3 points where a fault's lips cross, both horizons meeting there", r.stderr)
+            stats = self.check(out, BOX_VOLUME, 1e-3)
+            self.assertGreater(stats["cells_by_type"]["tetra"], 0)
+            self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.75)
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result

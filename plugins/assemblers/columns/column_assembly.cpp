@@ -3,6 +3,7 @@
 #include "column_points.hpp"
 #include "fault_bands.hpp"
 #include "fault_conformity.hpp"
+#include "fault_surface.hpp"
 #include "lip_welding.hpp"
 #include "tetgen_fill.hpp"
 
@@ -206,7 +207,8 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
       if (cut) halved[q] = cut;
     }
   const FaultLips lips = banded ? fault_lips(grids, index) : FaultLips{};
-  const FaultBands bands = banded ? find_fault_bands(grids, lips) : FaultBands{};
+  const FaultSurface faults = banded ? rebuild_faults(grids, lips, mesh) : FaultSurface{};
+  const FaultBands bands = banded ? find_fault_bands(grids, lips, faults, mesh) : FaultBands{};
   std::vector<ColumnCell> cells;
   for (std::size_t k = 0; k + 1 < nh; ++k) {
     const HorizonGrid& top = grids.horizons[k];
@@ -291,7 +293,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   const WeldReport weld = weld_crossing_lips(cells, pillars, settings.weld_tolerance * layer, mesh);
   report.welded = weld.pairs;
   report.largest_weld = weld.largest_move;
-  const BandSurface surface = banded ? band_surface(grids, index, lips, bands, halved, mesh) : BandSurface{};
+  const BandSurface surface = banded ? band_surface(grids, index, faults, bands, halved, mesh) : BandSurface{};
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
   if (banded) {
     FillReport fill;
@@ -306,6 +308,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   report.tetrahedra = conformity.tetrahedra + report.band_tetrahedra;
   report.split_cells = conformity.split_cells;
   report.fault_faces = conformity.fault_faces + surface.fault_triangles;
+  report.lip_crossings = faults.crossings;
 
   // Every cell checked, and its volume summed.
   std::vector<Vec3> corners(8);

@@ -25,6 +25,7 @@ struct AssemblyReport {
   std::size_t band_orphans = 0;          // of which slivers in no region, labelled by a neighbour
   std::size_t band_parts_by_layer = 0;   // parts of the bands TetGen failed on, filled layer by layer
   std::size_t band_parts_tightened = 0;  // parts filled whole with a tighter coplanarity tolerance
+  std::size_t lip_crossings = 0;         // where a lip crosses one of the fault's other side in the bands
   std::size_t welded = 0;                // lip copies welded where a fault's throw changes sign (near its tip)
   double largest_weld = 0;               // the largest move that welding made
   double min_scaled_jacobian = 1;

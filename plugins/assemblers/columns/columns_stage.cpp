@@ -61,23 +61,27 @@ class ColumnAssembler final : public Stage {
     AssemblyReport report;
     auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), settings, report);
     const double cells = static_cast<double>(mesh.cell_count());
-    ctx.info(std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
-             std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +
-             std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) + " % hexahedra; " +
-             std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault" +
-             (report.band_tetrahedra > 0
-                  ? "; " + std::to_string(report.band_tetrahedra) + " tetrahedra in fault bands, " +
-                        std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour" +
-                        (report.band_parts_tightened > 0
-                             ? ", " + std::to_string(report.band_parts_tightened) +
-                                   " parts TetGen failed on filled again with a tighter coplanarity tolerance"
-                             : std::string()) +
-                        (report.band_parts_by_layer > 0 ? ", " + std::to_string(report.band_parts_by_layer) +
-                                                              " parts TetGen failed on filled again layer by layer"
-                                                        : std::string())
-                  : std::string()) +
-             "), volume " + std::to_string(report.volume) + ", min scaled Jacobian " +
-             std::to_string(report.min_scaled_jacobian) + ", " + std::to_string(report.fault_faces) + " fault faces");
+    ctx.info(
+        std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
+        std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +
+        std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) + " % hexahedra; " +
+        std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault" +
+        (report.band_tetrahedra > 0
+             ? "; " + std::to_string(report.band_tetrahedra) + " tetrahedra in fault bands, " +
+                   std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour" +
+                   (report.lip_crossings > 0 ? ", " + std::to_string(report.lip_crossings) +
+                                                   " points where a fault's lips cross, both horizons meeting there"
+                                             : std::string()) +
+                   (report.band_parts_tightened > 0
+                        ? ", " + std::to_string(report.band_parts_tightened) +
+                              " parts TetGen failed on filled again with a tighter coplanarity tolerance"
+                        : std::string()) +
+                   (report.band_parts_by_layer > 0 ? ", " + std::to_string(report.band_parts_by_layer) +
+                                                         " parts TetGen failed on filled again layer by layer"
+                                                   : std::string())
+             : std::string()) +
+        "), volume " + std::to_string(report.volume) + ", min scaled Jacobian " +
+        std::to_string(report.min_scaled_jacobian) + ", " + std::to_string(report.fault_faces) + " fault faces");
     ctx.out("mesh", std::move(mesh));
   }
 };

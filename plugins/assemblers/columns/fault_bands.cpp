@@ -1,12 +1,13 @@
 #include "fault_bands.hpp"
 
+#include "fault_surface.hpp"
+
 #include "triangle_obstacles.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include <limits>
 #include <map>
-#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -207,8 +208,19 @@ class Surface {
       if (clean.empty() || clean.back() != v) clean.push_back(v);
     while (clean.size() > 1 && clean.front() == clean.back()) clean.pop_back();
     if (clean.size() < 3) return;
+    if (clean.size() == 3)  // a triangle on an edge where two lips cross: in two, at the crossing
+      for (int k = 0; k < 3; ++k) {
+        const std::int64_t u = clean[k], v = clean[(k + 1) % 3], w = clean[(k + 2) % 3];
+        const auto split = splits_.find({std::min(u, v), std::max(u, v)});
+        if (split == splits_.end()) continue;
+        add({u, split->second, w}, tag, emit, horizon, block);
+        add({split->second, v, w}, tag, emit, horizon, block);
+        return;
+      }
     out_.facets.push_back({std::move(clean), tag, emit, horizon, block, layers_});
   }
+  // Triangles added from now on with the edge (u, v) are cut in two at point x (on that edge).
+  void split_edge(std::int64_t u, std::int64_t v, std::int64_t x) { splits_[{std::min(u, v), std::max(u, v)}] = x; }
   // The layers of the facets added from now on (BandFacet::layers).
   void in_layers(std::int32_t a, std::int32_t b = -1) { layers_ = {a, b}; }
   // What the pyramids of add_shared_quad must not cross.
@@ -259,11 +271,101 @@ class Surface {
   BandSurface& out_;
   std::array<std::int32_t, 2> layers_{-1, -1};
   TriangleObstacles obstacles_;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> splits_;
 };
+
+// The column cells a rebuilt fault passes through, found in 3D: a fault triangle that spans a
+// thick layer or fans out from a tip strays from the quads its lips' nodes span in (i,j) (the
+// columns lean), and the band must hold it whole. Each triangle is sampled at a quarter of the
+// grid step; a cell counts when its box holds a sample.
+void mark_fault_cells(const GridStack& grids, const FaultSurface& faults, const VolumeMesh& mesh, FaultBands& bands) {
+  const std::size_t nh = grids.horizons.size();
+  struct Box {
+    std::array<double, 3> low, high;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> cells;  // (layer, quad)
+  std::vector<Box> boxes;
+  constexpr double kBig = std::numeric_limits<double>::max();
+  double x0 = kBig, y0 = kBig, x1 = -kBig, y1 = -kBig, step = 0;
+  for (std::size_t k = 0; k + 1 < nh; ++k)
+    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
+        Box b{{kBig, kBig, kBig}, {-kBig, -kBig, -kBig}};
+        for (const std::size_t h : {k, k + 1})
+          for (const auto n : {grids.node(i, j), grids.node(i + 1, j), grids.node(i, j + 1), grids.node(i + 1, j + 1)})
+            for (int d = 0; d < 3; ++d) {
+              b.low[d] = std::min(b.low[d], grids.horizons[h].xyz[n][d]);
+              b.high[d] = std::max(b.high[d], grids.horizons[h].xyz[n][d]);
+            }
+        x0 = std::min(x0, b.low[0]);
+        y0 = std::min(y0, b.low[1]);
+        x1 = std::max(x1, b.high[0]);
+        y1 = std::max(y1, b.high[1]);
+        if (k == 0) step += std::hypot(b.high[0] - b.low[0], b.high[1] - b.low[1]) / std::sqrt(2.0);
+        cells.emplace_back(k, grids.node(i, j));
+        boxes.push_back(b);
+      }
+  step /= static_cast<double>((grids.ni - 1) * (grids.nj - 1));
+  const double bucket = 2 * step;
+  const auto nx = static_cast<std::size_t>((x1 - x0) / bucket) + 1,
+             ny = static_cast<std::size_t>((y1 - y0) / bucket) + 1;
+  auto column = [&](double x) { return std::min(nx - 1, static_cast<std::size_t>(std::max(0.0, (x - x0) / bucket))); };
+  auto row = [&](double y) { return std::min(ny - 1, static_cast<std::size_t>(std::max(0.0, (y - y0) / bucket))); };
+  std::vector<std::vector<std::size_t>> buckets(nx * ny);
+  for (std::size_t c = 0; c < boxes.size(); ++c)
+    for (std::size_t v = row(boxes[c].low[1]); v <= row(boxes[c].high[1]); ++v)
+      for (std::size_t u = column(boxes[c].low[0]); u <= column(boxes[c].high[0]); ++u)
+        buckets[v * nx + u].push_back(c);
+  auto point = [&](std::int64_t id) {
+    const auto o = static_cast<std::size_t>(id) * 3;
+    return Vec3{mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
+  };
+  const double spacing = step / 4;
+  std::vector<std::uint8_t> found(cells.size(), 0);
+  for (const auto& t : faults.triangles) {
+    const Vec3 a = point(t.corners[0]), b = point(t.corners[1]), c = point(t.corners[2]);
+    const double longest =
+        std::max({std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]), std::hypot(c[0] - b[0], c[1] - b[1], c[2] - b[2]),
+                  std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2])});
+    const auto n = static_cast<std::size_t>(std::ceil(longest / spacing));
+    for (std::size_t u = 0; u <= n; ++u)
+      for (std::size_t v = 0; u + v <= n; ++v) {
+        const double wu = static_cast<double>(u) / static_cast<double>(std::max<std::size_t>(n, 1));
+        const double wv = static_cast<double>(v) / static_cast<double>(std::max<std::size_t>(n, 1));
+        Vec3 p{};
+        for (int d = 0; d < 3; ++d) p[d] = a[d] + wu * (b[d] - a[d]) + wv * (c[d] - a[d]);
+        for (const std::size_t cell : buckets[row(p[1]) * nx + column(p[0])]) {
+          const Box& box = boxes[cell];
+          if (p[0] >= box.low[0] && p[0] <= box.high[0] && p[1] >= box.low[1] && p[1] <= box.high[1] &&
+              p[2] >= box.low[2] && p[2] <= box.high[2])
+            found[cell] = 1;
+        }
+      }
+  }
+  // A cell the lips' marking missed: the fault strays from the lips' quads there, and runs close
+  // to the cell's sides; its ring of neighbours too gives TetGen room between the fault and the
+  // pyramids on the band's sides (without it, TetGen fails on modelA4's F1 at 100 x 100).
+  for (std::size_t cell = 0; cell < cells.size(); ++cell) {
+    const auto [k, q] = cells[cell];
+    if (!found[cell] || bands.quads[k][q] == 2) continue;
+    const bool missed = bands.quads[k][q] == 0;
+    bands.quads[k][q] = 2;
+    if (!missed) continue;
+    const auto i = static_cast<std::int64_t>(q % grids.ni), j = static_cast<std::int64_t>(q / grids.ni);
+    for (std::int64_t dj = -1; dj <= 1; ++dj)
+      for (std::int64_t di = -1; di <= 1; ++di)
+        if (i + di >= 0 && j + dj >= 0 && i + di + 1 < grids.ni && j + dj + 1 < grids.nj) {
+          auto& mark =
+              bands.quads[k][grids.node(static_cast<std::uint32_t>(i + di), static_cast<std::uint32_t>(j + dj))];
+          mark = std::max<std::uint8_t>(mark, 1);
+        }
+  }
+}
 
 }  // namespace
 
-FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips) {
+FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const FaultSurface& faults,
+                            const VolumeMesh& mesh) {
   const std::size_t nh = grids.horizons.size(), nq = grids.nodes_per_horizon();
   FaultBands bands;
   bands.quads.assign(nh - 1, std::vector<std::uint8_t>(nq, 0));
@@ -333,10 +435,11 @@ FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips) {
       }
     }
   }
+  mark_fault_cells(grids, faults, mesh, bands);
   return bands;
 }
 
-BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultLips& lips,
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultSurface& faults,
                          const FaultBands& bands, const std::vector<std::uint8_t>& halved, VolumeMesh& mesh) {
   BandSurface out;
   Surface surface(mesh, out);
@@ -345,125 +448,12 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
   auto in_band = [&](std::size_t layer, std::uint32_t i, std::uint32_t j) {
     return layer < nh - 1 && i + 1 < ni && j + 1 < nj && bands.contains(layer, grids.node(i, j));
   };
-  double extent = 0;
-  for (const double v : mesh.points) extent = std::max(extent, std::abs(v));
-  const double tolerance = 1e-7 * extent;
 
-  // The fault: every lip (both sides, every horizon) sorted down the fault, zipped pairwise;
-  // found first, so that the pyramids on the faces shared with the column cells avoid it.
-  struct FaultTriangle {
-    std::array<std::int64_t, 3> corners;
-    std::array<std::int32_t, 2> layers;  // BandFacet::layers
-    std::int32_t tag;                    // the fault's face tag
-  };
-  std::vector<FaultTriangle> fault;
-  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> trace_position;  // lip end -> (trace, position)
-  std::vector<std::vector<std::int64_t>> traces;                               // per fault, per end
-  for (std::size_t f = 0; f < nf; ++f) {
-    const auto& fault_lips = lips[f];
-    const Vec3 a = surface.point(fault_lips[0].point[0].front()), b = surface.point(fault_lips[0].point[0].back());
-    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
-    auto s_of = [&](const Vec3& p) { return ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / length; };
-    // z of a lip at strike position s, interpolated (s increases along every lip: checked).
-    auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
-      inside = false;
-      for (std::size_t t = 0; t + 1 < lip.size(); ++t) {
-        const Vec3 p = surface.point(lip[t]), q = surface.point(lip[t + 1]);
-        const double sp = s_of(p), sq = s_of(q);
-        if (s < sp || s > sq || sq <= sp) continue;
-        inside = true;
-        return p[2] + (q[2] - p[2]) * (s - sp) / (sq - sp);
-      }
-      return 0.0;
-    };
-    // Matched nodes may step back a little along the strike; half a grid step is the limit.
-    for (std::size_t h = 0; h < nh; ++h)
-      for (const auto& lip : fault_lips[h].point) {
-        const double step =
-            (s_of(surface.point(lip.back())) - s_of(surface.point(lip.front()))) / static_cast<double>(lip.size() - 1);
-        for (std::size_t t = 0; t + 1 < lip.size(); ++t)
-          if (s_of(surface.point(lip[t + 1])) < s_of(surface.point(lip[t])) - 0.5 * step)
-            throw std::invalid_argument(where(grids, h, static_cast<std::int16_t>(f)) +
-                                        ": its trace turns back along the strike, not supported in fault bands yet");
-      }
-    // The left lip of horizon l above the right lip of horizon r where they overlap along the
-    // strike; lips that cross are refused, with where the first crossing is.
-    auto above = [&](std::size_t l, std::size_t r) {
-      const auto& p = fault_lips[l].point[0];
-      const auto& q = fault_lips[r].point[1];
-      int up = 0, down = 0;
-      std::optional<Vec3> crossing;  // the first point of p past a change of order
-      int last = 0;
-      for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1}, std::tuple{&q, &p, -1}})
-        for (const auto v : *x) {
-          bool inside = false;
-          const Vec3 pv = surface.point(v);
-          const double z = z_at(*y, s_of(pv), inside);
-          if (!inside) continue;
-          const double d = sign * (pv[2] - z);
-          up += d > tolerance;
-          down += d < -tolerance;
-          const int now = d > tolerance ? 1 : d < -tolerance ? -1 : 0;
-          if (sign == 1 && now != 0) {
-            if (last != 0 && now != last && !crossing) crossing = pv;
-            last = now;
-          }
-        }
-      if (up > 0 && down > 0) {
-        char at[120] = "";
-        if (crossing)
-          std::snprintf(at, sizeof at, " near (%.0f, %.0f, %.0f)", (*crossing)[0], (*crossing)[1], (*crossing)[2]);
-        throw std::invalid_argument("fault " + grids.model->faults[f].name + ": the lip of horizon " +
-                                    grids.model->horizons[l].name + " on its left crosses that of " +
-                                    grids.model->horizons[r].name + " on its right" + at +
-                                    " (the throw changes by more than a layer along the fault); fault bands need "
-                                    "lips that keep their order, not supported yet");
-      }
-      return down == 0;
-    };
-    std::vector<std::pair<std::size_t, int>> order;  // (horizon, side) from the top of the fault down
-    std::size_t l = 0, r = 0;
-    while (l < nh || r < nh) {
-      if (r == nh || (l < nh && above(l, r)))
-        order.emplace_back(l++, 0);
-      else
-        order.emplace_back(r++, 1);
-    }
-    std::array<std::int32_t, 2> side_layer{-1, -1};  // going down: below a lip of horizon h, layer h
-    for (std::size_t m = 0; m + 1 < order.size(); ++m) {
-      const auto [lip_horizon, lip_side] = order[m];
-      side_layer[lip_side] = lip_horizon + 1 < nh ? static_cast<std::int32_t>(lip_horizon) : -1;
-      const std::array<std::int32_t, 2> layers{side_layer[0], side_layer[1] != side_layer[0] ? side_layer[1] : -1};
-      const auto& p = fault_lips[order[m].first].point[order[m].second];
-      const auto& q = fault_lips[order[m + 1].first].point[order[m + 1].second];
-      std::size_t x = 0, y = 0;
-      while (x + 1 < p.size() || y + 1 < q.size()) {
-        const bool advance_p =
-            y + 1 == q.size() || (x + 1 < p.size() && s_of(surface.point(p[x + 1])) <= s_of(surface.point(q[y + 1])));
-        if (advance_p) {
-          fault.push_back({{p[x], p[x + 1], q[y]}, layers, static_cast<std::int32_t>(nh + f)});
-          ++x;
-        } else {
-          fault.push_back({{p[x], q[y + 1], q[y]}, layers, static_cast<std::int32_t>(nh + f)});
-          ++y;
-        }
-      }
-    }
-    for (const bool last : {false, true}) {
-      std::vector<std::int64_t> trace;
-      for (const auto& [h, s] : order) {
-        const auto& lip = fault_lips[h].point[s];
-        const std::int64_t v = last ? lip.back() : lip.front();
-        if (trace.empty() || trace.back() != v) trace.push_back(v);
-      }
-      for (std::size_t t = 0; t < trace.size(); ++t) trace_position.emplace(trace[t], std::pair{traces.size(), t});
-      traces.push_back(std::move(trace));
-    }
-  }
-
+  // The faults first, so that the pyramids on the faces shared with the column cells avoid them.
+  for (const auto& [u, v, x] : faults.splits) surface.split_edge(u, v, x);
   {
     std::vector<std::array<std::int64_t, 3>> triangles;
-    for (const FaultTriangle& t : fault)
+    for (const auto& t : faults.triangles)
       if (const auto& c = t.corners; c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) triangles.push_back(c);
     surface.avoid(TriangleObstacles(mesh, triangles));
   }
@@ -571,7 +561,7 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
 
   // The fault's triangles, added here (after the faces shared with the column cells, so that
   // TetGen is given the facets in the same order as before they were found first).
-  for (const auto& [c, layers, tag] : fault) {
+  for (const auto& [c, layers, tag] : faults.triangles) {
     surface.in_layers(layers[0], layers[1]);
     const auto before = out.facets.size();
     surface.add({c[0], c[1], c[2]}, tag, true);
@@ -623,12 +613,13 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
                                       std::to_string(k + 1) + " on one horizon and not on the other; not supported");
         // trace from point a down (or up) to point b, both excluded.
         auto between = [&](std::int64_t a, std::int64_t b) {
-          const auto pa = trace_position.find(a), pb = trace_position.find(b);
-          if (pa == trace_position.end() || pb == trace_position.end() || pa->second.first != pb->second.first)
+          const auto pa = faults.trace_position.find(a), pb = faults.trace_position.find(b);
+          if (pa == faults.trace_position.end() || pb == faults.trace_position.end() ||
+              pa->second.first != pb->second.first)
             throw std::invalid_argument("the traces of two horizons on box side " + std::string(1, "SENW"[w]) +
                                         " jump at different faults in layer " + std::to_string(k + 1) +
                                         "; not supported");
-          const auto& trace = traces[pa->second.first];
+          const auto& trace = faults.traces[pa->second.first];
           std::vector<std::int64_t> points;
           const std::size_t x = pa->second.second, y = pb->second.second;
           if (x < y)

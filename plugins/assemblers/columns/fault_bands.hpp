@@ -31,7 +31,11 @@ struct FaultBands {
   std::vector<std::vector<std::uint8_t>> quads;  // per layer, per quad (indexed like its node (i,j)): 1 in a band
   [[nodiscard]] bool contains(std::size_t layer, std::size_t quad) const { return quads[layer][quad] != 0; }
 };
-FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips);
+struct FaultSurface;  // fault_surface.hpp
+// The quads around every lip node, those the lips' chains sweep between two horizons in (i,j),
+// and the column cells a rebuilt fault passes through in 3D.
+FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const FaultSurface& faults,
+                            const VolumeMesh& mesh);
 
 // A facet of the surface around the bands: a polygon of point ids.
 struct BandFacet {
@@ -63,7 +67,7 @@ struct BandSurface {
 
 // halved: per quad, 1 where the column cells are cut along the diagonal, 2 the anti-diagonal.
 // Adds the pyramids' apexes to the mesh's points.
-BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultLips& lips,
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultSurface& faults,
                          const FaultBands& bands, const std::vector<std::uint8_t>& halved, VolumeMesh& mesh);
 
 }  // namespace basinmesh::assembly
