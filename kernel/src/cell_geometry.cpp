@@ -123,4 +123,23 @@ double quad_orthogonality(const std::array<Vec3, 4>& p) {
   return q;
 }
 
+const std::vector<std::vector<int>>& cell_faces(CellType type) {
+  static const std::vector<std::vector<int>> hex{{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  static const std::vector<std::vector<int>> wedge{{0, 1, 2}, {3, 5, 4}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}};
+  static const std::vector<std::vector<int>> pyramid{{0, 3, 2, 1}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+  static const std::vector<std::vector<int>> tetra{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  switch (type) {
+    case CellType::hexahedron:
+      return hex;
+    case CellType::wedge:
+      return wedge;
+    case CellType::pyramid:
+      return pyramid;
+    case CellType::tetra:
+      break;
+  }
+  return tetra;
+}
+
 }  // namespace basinmesh

@@ -465,19 +465,16 @@ class FaultBands(unittest.TestCase):
             outs.append(out.read_bytes())
         self.assertEqual(outs[0], outs[1])
 
-    def test_bands_orthogonality_optimizer_on_model_a2(self):
-        """workflows/cgm-per-horizon.yaml on modelA2 against the same run without its optimizer: the
-        grid's orthogonality (worst quad, P5, mean) and the columns' tilt (mean, P95) better, no cell
-        inverted, the box volume (issue 5's must-show, per horizon). Without the optimizer the worst
-        quad is above 0.5: the matcher no longer moves the far end of a grid edge onto a crossing
-        its nearer end, just matched, already stands on (that made a quad a triangle: 0.37)."""
-        model = self.ringmesh("modelA2")
+    def with_and_without_optimizer(self, name):
+        """workflows/cgm-per-horizon.yaml on a model with and without its optimizer: the quality
+        metrics of each run by name, after checking each mesh (the box volume, no cell inverted)."""
+        model = self.ringmesh(name)
         text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text() + (
             "  report:        { type: writers.quality, in: { report: quality.report }, params: { path: report.json } }\n")
         metrics = {}
         for skip in ([], ["--skip", "orthogonalize"]):
-            out = self.tmp / f"a2{len(skip)}.vtu"
-            report = self.tmp / f"a2{len(skip)}.json"
+            out = self.tmp / f"{name}{len(skip)}.vtu"
+            report = self.tmp / f"{name}{len(skip)}.json"
             r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
                               f"report.path={report}", *skip)
             self.assertEqual(r.returncode, 0, r.stderr)
@@ -485,7 +482,15 @@ class FaultBands(unittest.TestCase):
             quality = json.loads(report.read_text())
             self.assertEqual(quality["scalars"]["inverted_cells"], 0)
             metrics[bool(skip)] = {m["name"]: m for m in quality["metrics"]}
-        plain, optimised = metrics[True], metrics[False]
+        return metrics[True], metrics[False]
+
+    def test_bands_orthogonality_optimizer_on_model_a2(self):
+        """workflows/cgm-per-horizon.yaml on modelA2 against the same run without its optimizer: the
+        grid's orthogonality (worst quad, P5, mean) and the columns' tilt (mean, P95) better, no cell
+        inverted, the box volume (issue 5's must-show, per horizon). Without the optimizer the worst
+        quad is above 0.5: the matcher no longer moves the far end of a grid edge onto a crossing
+        its nearer end, just matched, already stands on (that made a quad a triangle: 0.37)."""
+        plain, optimised = self.with_and_without_optimizer("modelA2")
         self.assertGreater(optimised["orthogonality"]["p5"], plain["orthogonality"]["p5"])
         self.assertGreater(optimised["orthogonality"]["mean"], plain["orthogonality"]["mean"])
         self.assertGreater(plain["orthogonality"]["min"], 0.5)
@@ -500,23 +505,9 @@ class FaultBands(unittest.TestCase):
         """The same on modelA4, which the bands mesh since its crossing lips are rebuilt: columns'
         tilt P95 under 10 degrees and better than without the optimizer, the worst quad better, no
         cell inverted, the box volume. The optimizer trades a little of the typical quad's
-        orthogonality for the columns there (P5 0.988 -> 0.984, mean 0.9875 -> 0.9870), which
-        this test records rather than hides."""
-        model = self.ringmesh("modelA4")
-        text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text() + (
-            "  report:        { type: writers.quality, in: { report: quality.report }, params: { path: report.json } }\n")
-        metrics = {}
-        for skip in ([], ["--skip", "orthogonalize"]):
-            out = self.tmp / f"a4{len(skip)}.vtu"
-            report = self.tmp / f"a4{len(skip)}.json"
-            r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
-                              f"report.path={report}", *skip)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            self.check(out, BOX_VOLUME, 1e-3)
-            quality = json.loads(report.read_text())
-            self.assertEqual(quality["scalars"]["inverted_cells"], 0)
-            metrics[bool(skip)] = {m["name"]: m for m in quality["metrics"]}
-        plain, optimised = metrics[True], metrics[False]
+        orthogonality for the columns there (P5 0.988 -> 0.984, mean 0.9875 -> 0.9870), so those
+        two are not asserted better."""
+        plain, optimised = self.with_and_without_optimizer("modelA4")
         self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"])
         self.assertLess(optimised["column_tilt"]["mean"], 0.8 * plain["column_tilt"]["mean"])
         self.assertLess(optimised["column_tilt"]["p95"], 0.9 * plain["column_tilt"]["p95"])
@@ -581,6 +572,18 @@ class FaultBands(unittest.TestCase):
             stats = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(stats["cells_by_type"]["tetra"], 0)
             self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.75)
+
+    def test_bands_refuse_cells_that_overlap(self):
+        """modelA4 at 200 x 200: a band's pyramid and the tetrahedra TetGen fills beside it end up on
+        one side of a face they share. No corner Jacobian shows an overlap; the assembler compares
+        the way the two cells go round every face they share, refuses, and writes nothing."""
+        out = self.tmp / "a4-200.vtu"
+        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "match.placement=per_horizon",
+                            "--set", "grid.cells=[200,200]"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("overlap: both lie on one side of the face they share, at (", r.stderr)
+        self.assertIn("nothing was written", r.stderr)
+        self.assertFalse(out.exists())
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result

@@ -16,26 +16,6 @@ namespace {
 
 constexpr double kDegree = 180.0 / std::numbers::pi;
 
-// Faces of each cell type in VTK order, outward.
-const std::vector<std::vector<int>>& faces_of(CellType type) {
-  static const std::vector<std::vector<int>> hex{{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  static const std::vector<std::vector<int>> wedge{{0, 1, 2}, {3, 5, 4}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}};
-  static const std::vector<std::vector<int>> pyramid{{0, 3, 2, 1}, {0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
-  static const std::vector<std::vector<int>> tetra{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
-  switch (type) {
-    case CellType::hexahedron:
-      return hex;
-    case CellType::wedge:
-      return wedge;
-    case CellType::pyramid:
-      return pyramid;
-    case CellType::tetra:
-      break;
-  }
-  return tetra;
-}
-
 Vec3 point(const VolumeMesh& m, std::int64_t id) {
   const auto o = static_cast<std::size_t>(id) * 3;
   return {m.points[o], m.points[o + 1], m.points[o + 2]};
@@ -112,7 +92,7 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
   std::vector<double> non_orthogonality;
   for (std::size_t c = 0; c < n; ++c) {
     const auto type = static_cast<CellType>(mesh.cell_types[c]);
-    for (const auto& face : faces_of(type)) {
+    for (const auto& face : cell_faces(type)) {
       std::vector<std::int64_t> ids;
       Vec3 mid{0, 0, 0}, normal{0, 0, 0};
       for (const int q : face) ids.push_back(mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);

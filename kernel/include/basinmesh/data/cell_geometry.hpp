@@ -13,6 +13,7 @@
 
 #include <array>
 #include <span>
+#include <vector>
 
 namespace basinmesh {
 
@@ -25,5 +26,9 @@ BASINMESH_API double cell_volume(CellType type, std::span<const Vec3> corners);
 // Orthogonality of a quad (DESIGN.md §4, seed 000 §2.1): min over its corners of
 // 1 - |theta - 90deg| / 90deg, theta the 3D angle at the corner; 1 for a rectangle.
 BASINMESH_API double quad_orthogonality(const std::array<Vec3, 4>& corners);
+
+// The faces of a cell type as corner indices in VTK order, each counter-clockwise seen from
+// outside the cell.
+BASINMESH_API const std::vector<std::vector<int>>& cell_faces(CellType type);
 
 }  // namespace basinmesh
