@@ -7,8 +7,8 @@ basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoo
 basinmesh_add_python_test(cgm_alignment mesher/cgm_test.py -k aligned)
 basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands)
 # The assembler's geometry: the apex of a column cell cut from one point (the deepest point of
-# its kernel), and what the bands' pyramids must not cross.
-basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp triangle_obstacles_test.cpp LIBRARIES
+# its kernel), what the bands' pyramids must not cross, and cells that overlap.
+basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp cell_overlap_test.cpp triangle_obstacles_test.cpp LIBRARIES
                     basinmesh_assembly_core)
 # Faults that meet: a horizon built by hand and modelA5's, where f3 ends on f1, sewn and flattened
 # one-to-one, and f3's grid chains ending on f1's.

@@ -560,9 +560,10 @@ class FaultBands(unittest.TestCase):
         the lip of H2b on one side crosses that of H1b on the other (and F2's lips cross twice). The
         fault is rebuilt with a point where the lips cross, F1's tip line closed along its length,
         and the cells the fault passes through found in 3D: valid, conforming, the box's volume, at
-        50 x 50 and 100 x 100 (TetGen failed on the bands before, and earlier still they were
-        refused)."""
-        for cells in (50, 100):
+        50, 100 and 200 cells a side (TetGen failed on the bands before, and earlier still they were
+        refused; at 200 a pyramid on a horizon face stood on the wrong side of it until its apex
+        followed the face's normal)."""
+        for cells in (50, 100, 200):
             out = self.tmp / f"a4-{cells}.vtu"
             r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set",
                                 "match.placement=per_horizon", "--set", f"grid.cells=[{cells},{cells}]"],
@@ -572,18 +573,6 @@ class FaultBands(unittest.TestCase):
             stats = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(stats["cells_by_type"]["tetra"], 0)
             self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.75)
-
-    def test_bands_refuse_cells_that_overlap(self):
-        """modelA4 at 200 x 200: a band's pyramid and the tetrahedra TetGen fills beside it end up on
-        one side of a face they share. No corner Jacobian shows an overlap; the assembler compares
-        the way the two cells go round every face they share, refuses, and writes nothing."""
-        out = self.tmp / "a4-200.vtu"
-        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", "match.placement=per_horizon",
-                            "--set", "grid.cells=[200,200]"], capture_output=True, text=True)
-        self.assertEqual(r.returncode, 1, r.stderr)
-        self.assertIn("overlap: both lie on one side of the face they share, at (", r.stderr)
-        self.assertIn("nothing was written", r.stderr)
-        self.assertFalse(out.exists())
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result

@@ -496,17 +496,29 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
           const bool emit = h == 0 || above;
           const std::int32_t labels = below ? static_cast<std::int32_t>(h) : -1;
           if (m == 4 && column_neighbour) {
-            // The band's side of the face: the same quad on the band's other horizon.
+            // The band's side of the face: along its normal, up for a band above, down for one
+            // below. (Towards the same quad on the band's other horizon, as before, can point
+            // sideways where that quad's corners are copies across a fault: on modelA4 at
+            // 200 x 200 a pyramid stood 3 m on the wrong side of its face.)
             const std::size_t other = below ? h + 1 : h - 1;
-            Vec3 inside{0, 0, 0};
+            Vec3 centre{0, 0, 0};
             double shortest = std::numeric_limits<double>::max();
             for (int c = 0; c < 4; ++c) {
               const Vec3 o = surface.point(index.id(other, i + kWhole[c].di, j + kWhole[c].dj, kWhole[c].sector));
               const Vec3 a = surface.point(ring[c]), b = surface.point(ring[(c + 1) % 4]);
               shortest = std::min({shortest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
                                    std::hypot(o[0] - a[0], o[1] - a[1], o[2] - a[2])});
-              for (int d = 0; d < 3; ++d) inside[d] += o[d] / 4;
+              for (int d = 0; d < 3; ++d) centre[d] += a[d] / 4;
             }
+            const Vec3 p0 = surface.point(ring[0]), p1 = surface.point(ring[1]);
+            const Vec3 p2 = surface.point(ring[2]), p3 = surface.point(ring[3]);
+            const Vec3 u{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]}, v{p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]};
+            Vec3 normal{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+            const double sign = (normal[2] < 0) == below ? 1.0 : -1.0;  // towards the band
+            const double length = std::hypot(normal[0], normal[1], normal[2]);
+            const Vec3 inside{centre[0] + sign * normal[0] / length * shortest,
+                              centre[1] + sign * normal[1] / length * shortest,
+                              centre[2] + sign * normal[2] / length * shortest};
             const HorizonGrid& upper = grids.horizons[below ? h : h - 1];
             const std::int32_t band_block =
                 below ? block : copy_block(upper, q, node_copy(grids, upper, i, j, kWhole[0].sector));
