@@ -347,18 +347,13 @@ void mark_fault_cells(const GridStack& grids, const FaultSurface& faults, const 
   // pyramids on the band's sides (without it, TetGen fails on modelA4's F1 at 100 x 100).
   for (std::size_t cell = 0; cell < cells.size(); ++cell) {
     const auto [k, q] = cells[cell];
-    if (!found[cell] || bands.quads[k][q] == 2) continue;
-    const bool missed = bands.quads[k][q] == 0;
-    bands.quads[k][q] = 2;
-    if (!missed) continue;
+    if (!found[cell] || bands.quads[k][q] != 0) continue;
+    bands.quads[k][q] = 1;
     const auto i = static_cast<std::int64_t>(q % grids.ni), j = static_cast<std::int64_t>(q / grids.ni);
     for (std::int64_t dj = -1; dj <= 1; ++dj)
       for (std::int64_t di = -1; di <= 1; ++di)
-        if (i + di >= 0 && j + dj >= 0 && i + di + 1 < grids.ni && j + dj + 1 < grids.nj) {
-          auto& mark =
-              bands.quads[k][grids.node(static_cast<std::uint32_t>(i + di), static_cast<std::uint32_t>(j + dj))];
-          mark = std::max<std::uint8_t>(mark, 1);
-        }
+        if (i + di >= 0 && j + dj >= 0 && i + di + 1 < grids.ni && j + dj + 1 < grids.nj)
+          bands.quads[k][grids.node(static_cast<std::uint32_t>(i + di), static_cast<std::uint32_t>(j + dj))] = 1;
   }
 }
 

@@ -113,8 +113,9 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         const auto [s1, g1] = gap[k];
         const double s = g0 > 0 ? s0 + (s1 - s0) * g0 / (g0 - g1) : s0;
         const LipId one = upper.at(s), other = lower.at(s);
-        const Vec3 near = point(upper.points[segment(upper.points, s)]);
+        const std::size_t i = segment(upper.points, s), j = segment(lower.points, s);
         if (one.second == other.second) {
+          const Vec3 near = point(upper.points[i]);
           char at[120];
           std::snprintf(at, sizeof at, " near (%.0f, %.0f, %.0f)", near[0], near[1], near[2]);
           throw std::invalid_argument("fault " + grids.model->faults[f].name + ": the lips of horizons " +
@@ -123,7 +124,6 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
                                       " (horizons that cross), not supported");
         }
         // The crossing: on each chain's segment at strike s, the point between the two.
-        const std::size_t i = segment(upper.points, s), j = segment(lower.points, s);
         auto on = [&](const std::vector<std::int64_t>& chain, std::size_t t) {
           const Vec3 p = point(chain[t]), q = point(chain[t + 1]);
           const double sp = s_of(p), sq = s_of(q);
