@@ -34,9 +34,9 @@ void check_cells_do_not_overlap(const VolumeMesh& mesh) {
   std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.key < b.key; });
   for (std::size_t f = 0; f + 1 < faces.size(); ++f) {
     if (faces[f].key != faces[f + 1].key || faces[f].turn != faces[f + 1].turn) continue;
-    const auto o = static_cast<std::size_t>(faces[f].key[0]) * 3;
+    const Vec3 p = mesh.point(faces[f].key[0]);
     char corner[96];
-    std::snprintf(corner, sizeof corner, "(%.6g, %.6g, %.6g)", mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]);
+    std::snprintf(corner, sizeof corner, "(%.6g, %.6g, %.6g)", p[0], p[1], p[2]);
     const auto name = [&](std::size_t c) { return std::string(to_string(static_cast<CellType>(mesh.cell_types[c]))); };
     throw std::invalid_argument("a " + name(faces[f].cell) + " and a " + name(faces[f + 1].cell) +
                                 " overlap: both lie on one side of the face they share, at " + corner +

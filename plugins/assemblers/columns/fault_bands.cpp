@@ -197,10 +197,7 @@ class Surface {
  public:
   Surface(VolumeMesh& mesh, BandSurface& out) : mesh_(mesh), out_(out) {}
 
-  [[nodiscard]] Vec3 point(std::int64_t id) const {
-    const auto o = static_cast<std::size_t>(id) * 3;
-    return {mesh_.points[o], mesh_.points[o + 1], mesh_.points[o + 2]};
-  }
+  [[nodiscard]] Vec3 point(std::int64_t id) const { return mesh_.point(id); }
   void add(std::vector<std::int64_t> polygon, std::int32_t tag, bool emit, std::int32_t horizon = -1,
            std::int32_t block = -1) {
     std::vector<std::int64_t> clean;  // consecutive repeats dropped (copies that coincide)
@@ -316,14 +313,10 @@ void mark_fault_cells(const GridStack& grids, const FaultSurface& faults, const 
     for (std::size_t v = row(boxes[c].low[1]); v <= row(boxes[c].high[1]); ++v)
       for (std::size_t u = column(boxes[c].low[0]); u <= column(boxes[c].high[0]); ++u)
         buckets[v * nx + u].push_back(c);
-  auto point = [&](std::int64_t id) {
-    const auto o = static_cast<std::size_t>(id) * 3;
-    return Vec3{mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
-  };
   const double spacing = step / 4;
   std::vector<std::uint8_t> found(cells.size(), 0);
   for (const auto& t : faults.triangles) {
-    const Vec3 a = point(t.corners[0]), b = point(t.corners[1]), c = point(t.corners[2]);
+    const Vec3 a = mesh.point(t.corners[0]), b = mesh.point(t.corners[1]), c = mesh.point(t.corners[2]);
     const double longest =
         std::max({std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]), std::hypot(c[0] - b[0], c[1] - b[1], c[2] - b[2]),
                   std::hypot(a[0] - c[0], a[1] - c[1], a[2] - c[2])});

@@ -11,23 +11,19 @@ namespace basinmesh::assembly {
 FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, VolumeMesh& mesh) {
   FaultSurface out;
   const std::size_t nh = grids.horizons.size(), nf = grids.model->faults.size();
-  auto point = [&](std::int64_t id) {
-    const auto o = static_cast<std::size_t>(id) * 3;
-    return Vec3{mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
-  };
   double extent = 0;
   for (const double v : mesh.points) extent = std::max(extent, std::abs(v));
   const double tolerance = 1e-7 * extent;
   for (std::size_t f = 0; f < nf; ++f) {
     const auto& fault_lips = lips[f];
-    const Vec3 a = point(fault_lips[0].point[0].front()), b = point(fault_lips[0].point[0].back());
+    const Vec3 a = mesh.point(fault_lips[0].point[0].front()), b = mesh.point(fault_lips[0].point[0].back());
     const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
     auto s_of = [&](const Vec3& p) { return ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / length; };
     // z of a lip at strike position s, interpolated (s increases along every lip: checked).
     auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
       inside = false;
       for (std::size_t t = 0; t + 1 < lip.size(); ++t) {
-        const Vec3 p = point(lip[t]), q = point(lip[t + 1]);
+        const Vec3 p = mesh.point(lip[t]), q = mesh.point(lip[t + 1]);
         const double sp = s_of(p), sq = s_of(q);
         if (s < sp || s > sq || sq <= sp) continue;
         inside = true;
@@ -38,9 +34,10 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
     // Matched nodes may step back a little along the strike; half a grid step is the limit.
     for (std::size_t h = 0; h < nh; ++h)
       for (const auto& lip : fault_lips[h].point) {
-        const double step = (s_of(point(lip.back())) - s_of(point(lip.front()))) / static_cast<double>(lip.size() - 1);
+        const double step =
+            (s_of(mesh.point(lip.back())) - s_of(mesh.point(lip.front()))) / static_cast<double>(lip.size() - 1);
         for (std::size_t t = 0; t + 1 < lip.size(); ++t)
-          if (s_of(point(lip[t + 1])) < s_of(point(lip[t])) - 0.5 * step)
+          if (s_of(mesh.point(lip[t + 1])) < s_of(mesh.point(lip[t])) - 0.5 * step)
             throw std::invalid_argument("fault " + grids.model->faults[f].name + " on horizon " +
                                         grids.model->horizons[h].name +
                                         ": its trace turns back along the strike, not supported in fault bands yet");
@@ -51,7 +48,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
       for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1.0}, std::tuple{&q, &p, -1.0}})
         for (const auto v : *x) {
           bool inside = false;
-          const Vec3 pv = point(v);
+          const Vec3 pv = mesh.point(v);
           const double z = z_at(*y, s_of(pv), inside);
           if (inside) gap.emplace_back(s_of(pv), sign * (pv[2] - z));
         }
@@ -93,7 +90,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
     // The segment of a chain that spans strike s.
     auto segment = [&](const std::vector<std::int64_t>& chain, double s) {
       for (std::size_t t = 0; t + 2 < chain.size(); ++t)
-        if (s_of(point(chain[t + 1])) >= s) return t;
+        if (s_of(mesh.point(chain[t + 1])) >= s) return t;
       return chain.size() - 2;
     };
     for (std::size_t pass = 0, swapped = 1; swapped > 0; ++pass) {
@@ -115,7 +112,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         const LipId one = upper.at(s), other = lower.at(s);
         const std::size_t i = segment(upper.points, s), j = segment(lower.points, s);
         if (one.second == other.second) {
-          const Vec3 near = point(upper.points[i]);
+          const Vec3 near = mesh.point(upper.points[i]);
           char at[120];
           std::snprintf(at, sizeof at, " near (%.0f, %.0f, %.0f)", near[0], near[1], near[2]);
           throw std::invalid_argument("fault " + grids.model->faults[f].name + ": the lips of horizons " +
@@ -125,7 +122,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         }
         // The crossing: on each chain's segment at strike s, the point between the two.
         auto on = [&](const std::vector<std::int64_t>& chain, std::size_t t) {
-          const Vec3 p = point(chain[t]), q = point(chain[t + 1]);
+          const Vec3 p = mesh.point(chain[t]), q = mesh.point(chain[t + 1]);
           const double sp = s_of(p), sq = s_of(q);
           const double w = sq > sp ? std::clamp((s - sp) / (sq - sp), 0.0, 1.0) : 0.0;
           return Vec3{p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1]), p[2] + w * (q[2] - p[2])};
@@ -173,13 +170,13 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
           std::vector<std::int64_t>& shorter = p_short ? p : q;
           const std::vector<std::int64_t>& longer = p_short ? q : p;
           if (!at_tip(p_short ? upper : lower, last)) continue;
-          const Vec3 tip = point(last ? shorter.back() : shorter.front());
-          const Vec3 end = point(last ? longer.back() : longer.front());
+          const Vec3 tip = mesh.point(last ? shorter.back() : shorter.front());
+          const Vec3 end = mesh.point(last ? longer.back() : longer.front());
           const double s_tip = s_of(tip), s_end = s_of(end);
           std::vector<std::int64_t> line;  // along the tip line, from the tip's side outwards
           for (std::size_t k = 1; k + 1 < longer.size(); ++k) {
             const std::int64_t v = last ? longer[k] : longer[longer.size() - 1 - k];
-            const double s = s_of(point(v));
+            const double s = s_of(mesh.point(v));
             if (last ? s <= s_tip : s >= s_tip) continue;
             const double w = (s - s_tip) / (s_end - s_tip);
             const auto id = static_cast<std::int64_t>(mesh.point_count());
@@ -204,7 +201,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
       std::vector<std::int64_t> p = slots[m].points, q = slots[m + 1].points;
       close_along_tips(slots[m], slots[m + 1], p, q);
       auto emit = [&](std::int64_t u, std::int64_t v, std::int64_t w) {
-        const double s = (s_of(point(u)) + s_of(point(v)) + s_of(point(w))) / 3;
+        const double s = (s_of(mesh.point(u)) + s_of(mesh.point(v)) + s_of(mesh.point(w))) / 3;
         std::array<std::int32_t, 2> side_layer{-1, -1};
         for (std::size_t k = 0; k <= m; ++k) {
           const auto [h, side] = slots[k].at(s);
@@ -216,7 +213,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
       std::size_t x = 0, y = 0;
       while (x + 1 < p.size() || y + 1 < q.size()) {
         const bool advance_p =
-            y + 1 == q.size() || (x + 1 < p.size() && s_of(point(p[x + 1])) <= s_of(point(q[y + 1])));
+            y + 1 == q.size() || (x + 1 < p.size() && s_of(mesh.point(p[x + 1])) <= s_of(mesh.point(q[y + 1])));
         if (advance_p) {
           emit(p[x], p[x + 1], q[y]);
           ++x;

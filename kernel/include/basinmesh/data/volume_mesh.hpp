@@ -34,6 +34,10 @@ class BASINMESH_API VolumeMesh : public DataOf<VolumeMesh> {
 
   [[nodiscard]] std::size_t point_count() const { return points.size() / 3; }
   [[nodiscard]] std::size_t cell_count() const { return cell_types.size(); }
+  [[nodiscard]] Vec3 point(std::int64_t id) const {
+    const auto o = static_cast<std::size_t>(id) * 3;
+    return {points[o], points[o + 1], points[o + 2]};
+  }
   void add_point(const Vec3& p) { points.insert(points.end(), p.begin(), p.end()); }
   // Appends a cell; nodes must number node_count(type).
   void add_cell(CellType type, std::initializer_list<std::int64_t> nodes) {
