@@ -491,47 +491,50 @@ class FaultBands(unittest.TestCase):
         quad is above 0.5: the matcher no longer moves the far end of a grid edge onto a crossing
         its nearer end, just matched, already stands on (that made a quad a triangle: 0.37)."""
         plain, optimised = self.with_and_without_optimizer("modelA2")
-        self.assertGreater(optimised["orthogonality"]["p5"], plain["orthogonality"]["p5"])
-        self.assertGreater(optimised["orthogonality"]["mean"], plain["orthogonality"]["mean"])
         self.assertGreater(plain["orthogonality"]["min"], 0.5)
         self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"] + 0.02)
-        self.assertLess(optimised["column_tilt"]["mean"], 0.8 * plain["column_tilt"]["mean"])
-        self.assertLess(optimised["column_tilt"]["p95"], 0.85 * plain["column_tilt"]["p95"])
-        self.assertLess(optimised["column_tilt"]["p95"], 10)
-        self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
-        self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
+        self.all_better(plain, optimised)
 
     def test_bands_orthogonality_optimizer_on_model_a4(self):
-        """The same on modelA4, which the bands mesh since its crossing lips are rebuilt: columns'
-        tilt P95 under 10 degrees and better than without the optimizer, the worst quad better, no
-        cell inverted, the box volume. The optimizer trades a little of the typical quad's
-        orthogonality for the columns there (P5 0.988 -> 0.984, mean 0.9875 -> 0.9870), so those
-        two are not asserted better."""
+        """The same on modelA4, which the bands mesh since its crossing lips are rebuilt. With the
+        columns weighed 10 times the corners (the old default) the orthogonality's P5 and mean got
+        worse there (P5 0.9883 -> 0.9842): the default weighs a degree of tilt like a degree of
+        corner, and every measure gets better."""
         plain, optimised = self.with_and_without_optimizer("modelA4")
-        self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"])
-        self.assertLess(optimised["column_tilt"]["mean"], 0.8 * plain["column_tilt"]["mean"])
-        self.assertLess(optimised["column_tilt"]["p95"], 0.9 * plain["column_tilt"]["p95"])
+        self.all_better(plain, optimised)
+
+    def all_better(self, plain, optimised):
+        """Issue 5's must-show: the worst quad, the 5th percentile and the mean of orthogonality up,
+        the columns' mean and 95th percentile of tilt down, within the issue's bounds."""
+        for quantity in ("min", "p5", "mean"):
+            self.assertGreater(optimised["orthogonality"][quantity], plain["orthogonality"][quantity], quantity)
+        for quantity in ("mean", "p95"):
+            self.assertLess(optimised["column_tilt"][quantity], plain["column_tilt"][quantity], quantity)
         self.assertLess(optimised["column_tilt"]["p95"], 10)
         self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
         self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
 
-    def test_orthogonality_optimizer_with_shared_placement_keeps_the_cut_cells(self):
+    def test_bands_orthogonality_optimizer_with_shared_placement(self):
         """With placement shared the assembler cuts the cells beside a fault path in ways the
-        objective does not see: fault_neighbours auto keeps those nodes fixed there. On modelA4 at
-        100 x 100 freeing them inverts a pyramid, which the assembler refuses (nothing written)."""
+        objective does not see: fault_neighbours auto keeps those nodes fixed there (1990 fewer
+        free nodes on modelA4 at 100 x 100). Freed, they once inverted a pyramid there; whichever
+        way, a mesh is written valid, or refused with nothing written."""
         model = self.ringmesh("modelA4")
         text = (SOURCE / "workflows" / "cgm-per-horizon.yaml").read_text()
-        for neighbours, ok in (("auto", True), ("free", False)):
+        free = {}
+        for neighbours in ("auto", "free"):
             out = self.tmp / f"{neighbours}.vtu"
             r = self.run_text(text, "--set", f"read.path={model}", "--set", f"write.path={out}", "--set",
                               "match.placement=shared", "--set", f"orthogonalize.fault_neighbours={neighbours}")
-            if ok:
+            free[neighbours] = int(re.search(r"orthogonalize: (\d+) free nodes", r.stderr).group(1))
+            if neighbours == "auto" or r.returncode == 0:
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.check(out, BOX_VOLUME, 1e-3)
             else:
                 self.assertEqual(r.returncode, 1, r.stderr)
                 self.assertIn("would be inverted", r.stderr)
                 self.assertFalse(out.exists())
+        self.assertEqual(free["free"] - free["auto"], 1990)
 
     def test_bands_fill_layer_by_layer_where_tetgen_fails(self):
         """A part TetGen fails on is filled again layer by layer: the layers share their horizon and

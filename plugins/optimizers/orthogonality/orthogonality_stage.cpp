@@ -29,7 +29,12 @@ class OrthogonalityOptimizer final : public Stage {
             "not depend on the thread count.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors moved")
-        .param<double>("verticality", 10.0, "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)")
+        .param<double>("verticality", 1.0,
+                       "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2): 1 weighs a degree of "
+                       "tilt like a degree of corner (the default: on modelA2 and modelA4 it betters the worst "
+                       "quad, the 5th percentile and the mean of orthogonality, and the columns' mean and 95th "
+                       "percentile of tilt); more straightens the columns further at the corners' expense (on "
+                       "modelA4, 2 lowers the orthogonality's 5th percentile)")
         .range(0, 1e6)
         .param<double>("stiffness", 1e-3, "pull towards the start, per squared mean edge length")
         .range(0, 1e6)
@@ -46,7 +51,7 @@ class OrthogonalityOptimizer final : public Stage {
                             "fixed, or auto: free where the faults' walls move between horizons (placement "
                             "per_horizon, whose cut cells the objective checks), fixed where they do not (placement "
                             "shared: the assembler cuts the cells beside a fault path in ways the objective does not "
-                            "see; on modelA4 at 100x100 a free node there inverted a pyramid)")
+                            "see, so a move there could invert one: the assembler would then refuse the mesh)")
         .choices({"auto", "fixed", "free"})
         .param<double>("threshold", 1.0,
                        "quads whose orthogonality (worst corner, 1 - |θ - 90°|/90°) is below this are straightened")
