@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -55,10 +56,7 @@ std::vector<std::size_t> chain(const GridStack& grids, std::size_t h, std::int16
         next[b].push_back(a);
       }
     }
-  if (next.empty())
-    throw std::invalid_argument(where(grids, h, f) +
-                                ": the fault does not cut the horizon (it ends inside the model before it): fault "
-                                "bands need every fault on every horizon, not supported yet");
+  if (next.empty()) return {};  // the fault ends inside the model above or below the horizon
   std::vector<std::size_t> ends;
   for (const auto& [n, to] : next) {
     if (to.size() > 2)
@@ -88,21 +86,21 @@ Lip lip_of(const GridStack& grids, const PointIndex& index, std::size_t h, std::
   const HorizonGrid& g = grids.horizons[h];
   for (std::size_t t = 0; t < nodes.size(); ++t) {
     const std::size_t u = nodes[t];
-    int left = 0, right = 0;
-    if (t + 1 < nodes.size()) {
-      const int d = direction(grids, u, nodes[t + 1]);
-      left = d;
-      right = (d + 7) % 8;
-    } else {
-      const int d = direction(grids, u, nodes[t - 1]);
-      left = (d + 7) % 8;
-      right = d;
-    }
+    // Sector s lies between directions s and s + 1; per side, the sector next to the edge from
+    // the previous node and the one next to the edge to the next node.
+    std::array<std::array<int, 2>, 2> sector{};
+    const int ahead = t + 1 < nodes.size() ? direction(grids, u, nodes[t + 1]) : -1;
+    const int behind = t > 0 ? direction(grids, u, nodes[t - 1]) : -1;
+    sector[0] = {behind >= 0 ? (behind + 7) % 8 : ahead, ahead >= 0 ? ahead : (behind + 7) % 8};
+    sector[1] = {behind >= 0 ? behind : (ahead + 7) % 8, ahead >= 0 ? (ahead + 7) % 8 : behind};
     const auto i = static_cast<std::uint32_t>(u % grids.ni), j = static_cast<std::uint32_t>(u / grids.ni);
     try {
-      for (const auto& [side, sector] : {std::pair{0, left}, std::pair{1, right}}) {
-        lip.copy[side].push_back(node_copy(grids, g, i, j, sector));
-        lip.point[side].push_back(index.id(h, i, j, sector));
+      for (const int side : {0, 1}) {
+        const auto& [before, after] = sector[static_cast<std::size_t>(side)];
+        const std::array<std::uint8_t, 2> copies{node_copy(grids, g, i, j, before), node_copy(grids, g, i, j, after)};
+        lip.copy[side].push_back(copies);
+        lip.point[side].push_back(index.id(h, i, j, before));
+        if (copies[1] != copies[0]) lip.point[side].push_back(index.id(h, i, j, after));
       }
     } catch (const std::out_of_range&) {
       throw std::invalid_argument(where(grids, h, f) + ": the fault runs along the box side, not supported yet");
@@ -162,7 +160,11 @@ std::vector<std::int8_t> sides(const GridStack& grids, std::size_t h, std::int16
       if (component[q] < 0) continue;
       const std::uint8_t c = node_copy(grids, g, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), sector);
       auto& s = side_of[static_cast<std::size_t>(component[q])];
-      const std::int8_t here = c == lip.copy[0][t] ? 0 : c == lip.copy[1][t] ? 1 : -1;
+      auto on = [&](int side) {
+        const auto& copies = lip.copy[static_cast<std::size_t>(side)][t];
+        return c == copies[0] || c == copies[1];
+      };
+      const std::int8_t here = on(0) ? 0 : on(1) ? 1 : -1;
       s = s == -1 ? here : s == here ? s : std::int8_t{-2};
     }
   }
@@ -178,13 +180,17 @@ FaultLips fault_lips(const GridStack& grids, const PointIndex& index) {
   const std::size_t nf = grids.model->faults.size();
   FaultLips lips(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    Vec3 strike{0, 0, 0};
+    std::optional<Vec3> strike;
     for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
       auto nodes = chain(grids, h, static_cast<std::int16_t>(f));
+      if (nodes.empty()) {
+        lips[f].emplace_back();
+        continue;
+      }
       const auto& xyz = grids.horizons[h].xyz;
       const Vec3 along{xyz[nodes.back()][0] - xyz[nodes.front()][0], xyz[nodes.back()][1] - xyz[nodes.front()][1], 0};
-      if (h == 0) strike = along;
-      if (along[0] * strike[0] + along[1] * strike[1] < 0) std::reverse(nodes.begin(), nodes.end());
+      if (!strike) strike = along;
+      if (along[0] * (*strike)[0] + along[1] * (*strike)[1] < 0) std::reverse(nodes.begin(), nodes.end());
       lips[f].push_back(lip_of(grids, index, h, static_cast<std::int16_t>(f), nodes));
     }
   }
@@ -369,8 +375,10 @@ FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const
     for (std::size_t k = 0; k + 1 < nh; ++k)
       for (std::size_t q = 0; q < nq; ++q)
         if (side[k][q] >= 0 && side[k + 1][q] >= 0 && side[k][q] != side[k + 1][q]) bands.quads[k][q] = 1;
-    const auto& first = grids.horizons[0].xyz;
-    const Vec3 a = first[fault[0].nodes.front()], b = first[fault[0].nodes.back()];
+    std::size_t top = 0;  // the first horizon the fault cuts
+    while (fault[top].nodes.empty()) ++top;
+    const auto& first = grids.horizons[top].xyz;
+    const Vec3 a = first[fault[top].nodes.front()], b = first[fault[top].nodes.back()];
     auto s_of = [&](std::size_t h, std::size_t n) {
       const Vec3& p = grids.horizons[h].xyz[n];
       return (p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1]);
@@ -387,6 +395,7 @@ FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const
       // counts when its centre or a corner lies inside).
       const auto& p = fault[k].nodes;
       const auto& q = fault[k + 1].nodes;
+      if (p.empty() || q.empty()) continue;  // it ends inside the layer: its lips' quads hold it
       auto ij = [&](std::size_t n) {
         return std::array<double, 2>{static_cast<double>(n % grids.ni), static_cast<double>(n / grids.ni)};
       };
@@ -608,9 +617,6 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
             last_copy = node_copy(grids, g, b.vi, b.vj, (b.d + 3) % 8);
           }
         }
-        if (jumps[0].size() != jumps[1].size())
-          throw std::invalid_argument("a fault crosses the box side " + std::string(1, "SENW"[w]) + " in layer " +
-                                      std::to_string(k + 1) + " on one horizon and not on the other; not supported");
         // trace from point a down (or up) to point b, both excluded.
         auto between = [&](std::int64_t a, std::int64_t b) {
           const auto pa = faults.trace_position.find(a), pb = faults.trace_position.find(b);
@@ -628,6 +634,34 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
             for (std::size_t t = x; t-- > y + 1;) points.push_back(trace[t]);
           return points;
         };
+        // A fault that ends inside the layer jumps one horizon's trace only: that trace goes
+        // round the jump along the fault's trace, and the layer's polygon stays whole there.
+        auto trace_of = [&](std::int64_t v) {
+          const auto it = faults.trace_position.find(v);
+          return it == faults.trace_position.end() ? faults.traces.size() : it->second.first;
+        };
+        for (std::size_t s = 0; s < 2; ++s) {
+          std::set<std::size_t> crossing_both;
+          for (const std::size_t t : jumps[1 - s]) crossing_both.insert(trace_of(line[1 - s][t]));
+          std::vector<std::int64_t> round;
+          std::vector<std::size_t> kept;
+          for (std::size_t t = 0, next = 0; t < line[s].size(); ++t) {
+            round.push_back(line[s][t]);
+            if (next == jumps[s].size() || jumps[s][next] != t) continue;
+            ++next;
+            if (crossing_both.count(trace_of(line[s][t])) != 0) {
+              kept.push_back(round.size() - 1);
+            } else {
+              const auto along = between(line[s][t], line[s][t + 1]);
+              round.insert(round.end(), along.begin(), along.end());
+            }
+          }
+          line[s] = std::move(round);
+          jumps[s] = std::move(kept);
+        }
+        if (jumps[0].size() != jumps[1].size())
+          throw std::invalid_argument("a fault crosses the box side " + std::string(1, "SENW"[w]) + " in layer " +
+                                      std::to_string(k + 1) + " on one horizon and not on the other; not supported");
         const std::size_t pieces = jumps[0].size() + 1;
         for (std::size_t p = 0; p < pieces; ++p) {
           const std::size_t t0 = p == 0 ? 0 : jumps[0][p - 1] + 1,

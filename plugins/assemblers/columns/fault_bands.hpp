@@ -15,16 +15,19 @@
 namespace basinmesh::assembly {
 
 // One horizon's lip of one fault: its chain of grid nodes, ordered along the strike, and per
-// node the copy (and point) on its left (0) and its right (1) side.
+// node the copies on its left (0) and its right (1) side, the one before the node along the
+// chain and the one after: two where another fault ends on this one there (a junction), else
+// the same. point[side] is that side's chain of points: one per node, two at a junction.
+// A fault that does not cut the horizon has an empty lip there.
 struct Lip {
   std::vector<std::size_t> nodes;
-  std::array<std::vector<std::uint8_t>, 2> copy;
+  std::array<std::vector<std::array<std::uint8_t, 2>>, 2> copy;
   std::array<std::vector<std::int64_t>, 2> point;
 };
 using FaultLips = std::vector<std::vector<Lip>>;  // [fault][horizon]
 
-// Every fault's lip on every horizon. Throws std::invalid_argument for a fault missing on a
-// horizon or meeting another fault: not supported in bands yet.
+// Every fault's lip on every horizon. Throws std::invalid_argument for walls that branch or
+// run along the box side: not supported in bands yet.
 FaultLips fault_lips(const GridStack& grids, const PointIndex& index);
 
 struct FaultBands {

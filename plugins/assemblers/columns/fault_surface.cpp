@@ -7,6 +7,80 @@
 #include <string>
 
 namespace basinmesh::assembly {
+namespace {
+
+using Chains = std::vector<std::array<std::vector<std::int64_t>, 2>>;  // per horizon and side, a lip's points
+using JunctionPoints = std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>>;
+
+// A fault's lips against the junction line of a fault that ends on it (in its strike s and
+// height): where a lip crosses the line, a point on both, which cuts the horizon faces on that
+// lip edge too; where a line edge is a lip's jump (the two copies of the junction node), the
+// lip gets the points on it as well. Returns the line with its new points.
+template <class Strike>
+std::vector<std::int64_t> meet_junction(const std::vector<std::int64_t>& line, Chains& chains, const Strike& s_of,
+                                        VolumeMesh& mesh, FaultSurface& out, JunctionPoints& junction_points) {
+  const std::size_t edges = line.size() - 1;
+  std::vector<std::vector<std::pair<double, std::int64_t>>> along(edges);  // per line edge: (position, point)
+  auto sz = [&](std::int64_t v) {
+    const Vec3 p = mesh.point(v);
+    return std::array<double, 2>{s_of(p), p[2]};
+  };
+  for (auto& sides : chains)
+    for (auto& c : sides) {
+      if (c.empty()) continue;
+      std::vector<std::int64_t> crossed{c.front()};
+      for (std::size_t t = 0; t + 1 < c.size(); ++t) {
+        const auto P = sz(c[t]), Q = sz(c[t + 1]);
+        std::vector<std::tuple<double, std::size_t, double>> hits;  // (along the lip edge, line edge, along it)
+        for (std::size_t k = 0; k < edges; ++k) {
+          if (c[t] == line[k] || c[t] == line[k + 1] || c[t + 1] == line[k] || c[t + 1] == line[k + 1]) continue;
+          const auto A = sz(line[k]), B = sz(line[k + 1]);
+          const double d1s = Q[0] - P[0], d1z = Q[1] - P[1], d2s = B[0] - A[0], d2z = B[1] - A[1];
+          const double den = d1s * d2z - d1z * d2s;
+          if (den == 0) continue;
+          const double es = A[0] - P[0], ez = A[1] - P[1];
+          const double u = (es * d2z - ez * d2s) / den, w = (es * d1z - ez * d1s) / den;
+          if (u > 0 && u < 1 && w > 0 && w < 1) hits.emplace_back(u, k, w);
+        }
+        std::sort(hits.begin(), hits.end());
+        for (const auto& [u, k, w] : hits) {
+          const Vec3 p = mesh.point(c[t]), q = mesh.point(c[t + 1]);
+          const auto x = static_cast<std::int64_t>(mesh.point_count());
+          mesh.add_point({p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1]), p[2] + u * (q[2] - p[2])});
+          out.splits.push_back({c[t], c[t + 1], x});
+          along[k].emplace_back(w, x);
+          crossed.push_back(x);
+        }
+        crossed.push_back(c[t + 1]);
+      }
+      c = std::move(crossed);
+    }
+  std::vector<std::int64_t> met;
+  for (std::size_t k = 0; k < line.size(); ++k) {
+    met.push_back(line[k]);
+    if (k == edges || along[k].empty()) continue;
+    std::sort(along[k].begin(), along[k].end());
+    std::vector<std::int64_t> points;
+    for (const auto& [w, x] : along[k]) points.push_back(x);
+    junction_points[{line[k], line[k + 1]}] = points;
+    met.insert(met.end(), points.begin(), points.end());
+    for (auto& sides : chains)
+      for (auto& c : sides)
+        for (std::size_t t = 0; t + 1 < c.size(); ++t) {
+          if (c[t] == line[k] && c[t + 1] == line[k + 1]) {
+            c.insert(c.begin() + static_cast<std::ptrdiff_t>(t) + 1, points.begin(), points.end());
+            break;
+          }
+          if (c[t] == line[k + 1] && c[t + 1] == line[k]) {
+            c.insert(c.begin() + static_cast<std::ptrdiff_t>(t) + 1, points.rbegin(), points.rend());
+            break;
+          }
+        }
+  }
+  return met;
+}
+
+}  // namespace
 
 FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, VolumeMesh& mesh) {
   FaultSurface out;
@@ -14,17 +88,77 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
   double extent = 0;
   for (const double v : mesh.points) extent = std::max(extent, std::abs(v));
   const double tolerance = 1e-7 * extent;
-  for (std::size_t f = 0; f < nf; ++f) {
+  // Where a fault ends on another (modelA5's f3 on f1), per end (front, back of its lips): that
+  // fault, its host. The host's lips on that side jump there by the throw (two copies of the
+  // junction node); the fault's ends, from the top down, are the junction line on the host,
+  // which both must share: the fault is rebuilt first, its host then meets that line.
+  std::vector<std::array<std::int32_t, 2>> host(nf, {-1, -1});
+  for (std::size_t f = 0; f < nf; ++f)
+    for (std::size_t h = 0; h < nh; ++h) {
+      if (lips[f][h].nodes.empty()) continue;
+      for (const int end : {0, 1}) {
+        const std::size_t n = end == 0 ? lips[f][h].nodes.front() : lips[f][h].nodes.back();
+        for (std::size_t g = 0; g < nf; ++g)
+          if (g != f && std::find(lips[g][h].nodes.begin(), lips[g][h].nodes.end(), n) != lips[g][h].nodes.end())
+            host[f][static_cast<std::size_t>(end)] = static_cast<std::int32_t>(g);
+      }
+    }
+  std::vector<std::size_t> sequence;  // faults that end on another first
+  for (std::size_t f = 0; f < nf; ++f)
+    if (host[f][0] >= 0 || host[f][1] >= 0) sequence.push_back(f);
+  for (std::size_t f = 0; f < nf; ++f)
+    if (host[f][0] < 0 && host[f][1] < 0) sequence.push_back(f);
+  std::map<std::size_t, std::vector<std::int64_t>> junction;  // host -> the junction line, from the top down
+  // Points a host's lips add on a junction line's edges (u, v), in order from u: the fault
+  // that ends there splits its triangles on those edges once every fault is rebuilt.
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>> junction_points;
+  for (const std::size_t f : sequence) {
     const auto& fault_lips = lips[f];
-    const Vec3 a = mesh.point(fault_lips[0].point[0].front()), b = mesh.point(fault_lips[0].point[0].back());
+    const bool ends_on_another = host[f][0] >= 0 || host[f][1] >= 0;
+    if (ends_on_another && junction.count(f) != 0)
+      throw std::invalid_argument("fault " + grids.model->faults[f].name +
+                                  " ends on a fault and another ends on it, not supported in fault bands yet");
+    std::vector<std::size_t> cut;  // the horizons the fault cuts, from the top down
+    for (std::size_t h = 0; h < nh; ++h)
+      if (!fault_lips[h].nodes.empty()) cut.push_back(h);
+    const Vec3 a = mesh.point(fault_lips[cut[0]].point[0].front());
+    const Vec3 b = mesh.point(fault_lips[cut[0]].point[0].back());
     const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
     auto s_of = [&](const Vec3& p) { return ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / length; };
+    // The lips' chains of points per horizon and side, and the junction line of a fault that
+    // ends on this one, both with the points where a lip crosses that line.
+    Chains lip_points(nh);
+    for (const std::size_t h : cut) lip_points[h] = fault_lips[h].point;
+    std::vector<std::int64_t> junction_line;
+    std::map<std::int64_t, std::size_t> on_line;  // point -> its position on the line
+    std::map<std::int64_t, double> strike_at;     // a jump's points: one strike
+    auto s_id = [&](std::int64_t v) {
+      const auto it = strike_at.find(v);
+      return it != strike_at.end() ? it->second : s_of(mesh.point(v));
+    };
+    if (const auto j = junction.find(f); j != junction.end())
+      junction_line = meet_junction(j->second, lip_points, s_of, mesh, out, junction_points);
+    for (std::size_t t = 0; t < junction_line.size(); ++t) on_line.emplace(junction_line[t], t);
+    // Where a lip jumps across the junction (two copies of one node and the crossings between
+    // them), its points take one strike, so that the lips' order along it is that down the line.
+    for (const std::size_t h : cut)
+      for (const auto& c : lip_points[h])
+        for (std::size_t t = 0; t < c.size();) {
+          std::size_t e = t;
+          while (e < c.size() && on_line.count(c[e]) != 0) ++e;
+          if (e - t >= 2) {
+            double mean = 0;
+            for (std::size_t u = t; u < e; ++u) mean += s_of(mesh.point(c[u])) / static_cast<double>(e - t);
+            for (std::size_t u = t; u < e; ++u) strike_at[c[u]] = mean;
+          }
+          t = std::max(e, t + 1);
+        }
     // z of a lip at strike position s, interpolated (s increases along every lip: checked).
     auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
       inside = false;
       for (std::size_t t = 0; t + 1 < lip.size(); ++t) {
         const Vec3 p = mesh.point(lip[t]), q = mesh.point(lip[t + 1]);
-        const double sp = s_of(p), sq = s_of(q);
+        const double sp = s_id(lip[t]), sq = s_id(lip[t + 1]);
         if (s < sp || s > sq || sq <= sp) continue;
         inside = true;
         return p[2] + (q[2] - p[2]) * (s - sp) / (sq - sp);
@@ -32,7 +166,7 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
       return 0.0;
     };
     // Matched nodes may step back a little along the strike; half a grid step is the limit.
-    for (std::size_t h = 0; h < nh; ++h)
+    for (const std::size_t h : cut)
       for (const auto& lip : fault_lips[h].point) {
         const double step =
             (s_of(mesh.point(lip.back())) - s_of(mesh.point(lip.front()))) / static_cast<double>(lip.size() - 1);
@@ -42,33 +176,38 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
                                         grids.model->horizons[h].name +
                                         ": its trace turns back along the strike, not supported in fault bands yet");
       }
-    // Where p and q overlap along the strike, z_p - z_q at every vertex of either, by strike.
+    // Where p and q overlap along the strike, z_p - z_q at every vertex v of either, by strike
+    // (on a jump, in the chain's order).
+    struct Gap {
+      double s, gap;
+      std::int64_t v;
+    };
     auto gaps = [&](const std::vector<std::int64_t>& p, const std::vector<std::int64_t>& q) {
-      std::vector<std::pair<double, double>> gap;
+      std::vector<Gap> gap;
       for (const auto& [x, y, sign] : {std::tuple{&p, &q, 1.0}, std::tuple{&q, &p, -1.0}})
         for (const auto v : *x) {
           bool inside = false;
-          const Vec3 pv = mesh.point(v);
-          const double z = z_at(*y, s_of(pv), inside);
-          if (inside) gap.emplace_back(s_of(pv), sign * (pv[2] - z));
+          const double z = z_at(*y, s_id(v), inside);
+          if (inside) gap.push_back({s_id(v), sign * (mesh.point(v)[2] - z), v});
         }
-      std::sort(gap.begin(), gap.end());
+      std::stable_sort(gap.begin(), gap.end(), [](const Gap& l, const Gap& r) { return l.s < r.s; });
       return gap;
     };
     // The left lip of horizon l above the right lip of horizon r where they start to overlap
     // along the strike (lips that cross further on swap their tails there, below).
     auto above = [&](std::size_t l, std::size_t r) {
-      for (const auto& [at, gap] : gaps(fault_lips[l].point[0], fault_lips[r].point[1]))
-        if (std::abs(gap) > tolerance) return gap > 0;
+      for (const auto& g : gaps(lip_points[l][0], lip_points[r][1]))
+        if (std::abs(g.gap) > tolerance) return g.gap > 0;
       return true;
     };
     std::vector<std::pair<std::size_t, int>> order;  // (horizon, side) from the top of the fault down
     std::size_t l = 0, r = 0;
-    while (l < nh || r < nh) {
-      if (r == nh || (l < nh && above(l, r)))
-        order.emplace_back(l++, 0);
+    const std::size_t nc = cut.size();
+    while (l < nc || r < nc) {
+      if (r == nc || (l < nc && above(cut[l], cut[r])))
+        order.emplace_back(cut[l++], 0);
       else
-        order.emplace_back(r++, 1);
+        order.emplace_back(cut[r++], 1);
     }
     // The fault as slots from its top down, each a chain of lip points. Where the throw grows
     // past a layer's thickness, a lip crosses one of the other side (modelA4's F1): both get a
@@ -86,11 +225,11 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
     };
     std::vector<Slot> slots;
     for (const auto& [h, side] : order)
-      slots.push_back({fault_lips[h].point[static_cast<std::size_t>(side)], {{-1e300, LipId{h, side}}}});
+      slots.push_back({lip_points[h][static_cast<std::size_t>(side)], {{-1e300, LipId{h, side}}}});
     // The segment of a chain that spans strike s.
     auto segment = [&](const std::vector<std::int64_t>& chain, double s) {
       for (std::size_t t = 0; t + 2 < chain.size(); ++t)
-        if (s_of(mesh.point(chain[t + 1])) >= s) return t;
+        if (s_id(chain[t + 1]) >= s) return t;
       return chain.size() - 2;
     };
     for (std::size_t pass = 0, swapped = 1; swapped > 0; ++pass) {
@@ -104,13 +243,21 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         // The first point where the upper slot goes below the lower one, and the last before it.
         const auto gap = gaps(upper.points, lower.points);
         std::size_t k = 0;
-        while (k < gap.size() && gap[k].second >= -tolerance) ++k;
+        while (k < gap.size() && gap[k].gap >= -tolerance) ++k;
         if (k == gap.size() || k == 0) continue;
-        const auto [s0, g0] = gap[k - 1];
-        const auto [s1, g1] = gap[k];
+        const auto [s0, g0, v0] = gap[k - 1];
+        const auto [s1, g1, v1] = gap[k];
         const double s = g0 > 0 ? s0 + (s1 - s0) * g0 / (g0 - g1) : s0;
         const LipId one = upper.at(s), other = lower.at(s);
-        const std::size_t i = segment(upper.points, s), j = segment(lower.points, s);
+        // Crossing at a point both chains hold (where a lip crosses a junction line, below it the
+        // other side's lip jumps): no new point.
+        const auto iu = std::find(upper.points.begin(), upper.points.end(), v0);
+        const auto il = std::find(lower.points.begin(), lower.points.end(), v0);
+        const bool shared = g0 <= tolerance && iu != upper.points.end() && il != lower.points.end();
+        const std::size_t i =
+            shared ? static_cast<std::size_t>(iu - upper.points.begin()) - 1 : segment(upper.points, s);
+        const std::size_t j =
+            shared ? static_cast<std::size_t>(il - lower.points.begin()) - 1 : segment(lower.points, s);
         if (one.second == other.second) {
           const Vec3 near = mesh.point(upper.points[i]);
           char at[120];
@@ -123,20 +270,24 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         // The crossing: on each chain's segment at strike s, the point between the two.
         auto on = [&](const std::vector<std::int64_t>& chain, std::size_t t) {
           const Vec3 p = mesh.point(chain[t]), q = mesh.point(chain[t + 1]);
-          const double sp = s_of(p), sq = s_of(q);
+          const double sp = s_id(chain[t]), sq = s_id(chain[t + 1]);
           const double w = sq > sp ? std::clamp((s - sp) / (sq - sp), 0.0, 1.0) : 0.0;
           return Vec3{p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1]), p[2] + w * (q[2] - p[2])};
         };
-        const Vec3 pu = on(upper.points, i), pl = on(lower.points, j);
-        const auto x = static_cast<std::int64_t>(mesh.point_count());
-        mesh.add_point({(pu[0] + pl[0]) / 2, (pu[1] + pl[1]) / 2, (pu[2] + pl[2]) / 2});
-        out.splits.push_back({upper.points[i], upper.points[i + 1], x});
-        out.splits.push_back({lower.points[j], lower.points[j + 1], x});
+        auto x = v0;
+        if (!shared) {
+          const Vec3 pu = on(upper.points, i), pl = on(lower.points, j);
+          x = static_cast<std::int64_t>(mesh.point_count());
+          mesh.add_point({(pu[0] + pl[0]) / 2, (pu[1] + pl[1]) / 2, (pu[2] + pl[2]) / 2});
+          out.splits.push_back({upper.points[i], upper.points[i + 1], x});
+          out.splits.push_back({lower.points[j], lower.points[j + 1], x});
+        }
+        const std::size_t skip = shared ? 2 : 1;  // past x in the tail
         auto joined = [&](const Slot& head, std::size_t h, const Slot& tail, std::size_t t) {
           Slot slot;
           slot.points.assign(head.points.begin(), head.points.begin() + static_cast<std::ptrdiff_t>(h) + 1);
           slot.points.push_back(x);
-          slot.points.insert(slot.points.end(), tail.points.begin() + static_cast<std::ptrdiff_t>(t) + 1,
+          slot.points.insert(slot.points.end(), tail.points.begin() + static_cast<std::ptrdiff_t>(t + skip),
                              tail.points.end());
           for (const auto& o : head.owner)
             if (o.first < s) slot.owner.push_back(o);
@@ -152,8 +303,10 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         ++out.crossings;
       }
     }
-    // Whether a slot's first (or last) point is a tip of its lip (not on the box's side).
+    // Whether a slot's first (or last) point is a tip of its lip (not on the box's side nor on
+    // another fault).
     auto at_tip = [&](const Slot& slot, bool last) {
+      if (host[f][last ? 1 : 0] >= 0) return false;
       const auto [h, side] = last ? slot.owner.back().second : slot.owner.front().second;
       const std::size_t n = last ? lips[f][h].nodes.back() : lips[f][h].nodes.front();
       const std::size_t i = n % grids.ni, j = n / grids.ni;
@@ -210,17 +363,31 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         const std::array<std::int32_t, 2> layers{side_layer[0], side_layer[1] != side_layer[0] ? side_layer[1] : -1};
         out.triangles.push_back({{u, v, w}, layers, static_cast<std::int32_t>(nh + f)});
       };
-      std::size_t x = 0, y = 0;
-      while (x + 1 < p.size() || y + 1 < q.size()) {
-        const bool advance_p =
-            y + 1 == q.size() || (x + 1 < p.size() && s_of(mesh.point(p[x + 1])) <= s_of(mesh.point(q[y + 1])));
-        if (advance_p) {
-          emit(p[x], p[x + 1], q[y]);
-          ++x;
-        } else {
-          emit(p[x], q[y + 1], q[y]);
-          ++y;
+      auto zip = [&](std::size_t x, std::size_t p_end, std::size_t y, std::size_t q_end) {
+        while (x < p_end || y < q_end) {
+          if (y == q_end || (x < p_end && s_id(p[x + 1]) <= s_id(q[y + 1]))) {
+            emit(p[x], p[x + 1], q[y]);
+            ++x;
+          } else {
+            emit(p[x], q[y + 1], q[y]);
+            ++y;
+          }
         }
+      };
+      // A strip the junction line crosses is zipped on each side of it, from the upper chain's
+      // lowest point on the line to the lower chain's highest: that edge is the line's.
+      std::size_t ip = p.size(), iq = q.size();
+      for (std::size_t t = 0; t < p.size(); ++t)
+        if (const auto it = on_line.find(p[t]); it != on_line.end() && (ip == p.size() || it->second > on_line[p[ip]]))
+          ip = t;
+      for (std::size_t t = 0; t < q.size(); ++t)
+        if (const auto it = on_line.find(q[t]); it != on_line.end() && (iq == q.size() || it->second < on_line[q[iq]]))
+          iq = t;
+      if (ip < p.size() && iq < q.size()) {
+        zip(0, ip, 0, iq);
+        zip(ip, p.size() - 1, iq, q.size() - 1);
+      } else {
+        zip(0, p.size() - 1, 0, q.size() - 1);
       }
     }
     for (const bool last : {false, true}) {
@@ -231,8 +398,42 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
       }
       for (std::size_t t = 0; t < trace.size(); ++t)
         out.trace_position.emplace(trace[t], std::pair{out.traces.size(), t});
+      if (const auto g = host[f][last ? 1 : 0]; g >= 0) {
+        if (!junction.emplace(static_cast<std::size_t>(g), trace).second)
+          throw std::invalid_argument("two faults end on fault " +
+                                      grids.model->faults[static_cast<std::size_t>(g)].name +
+                                      ", not supported in fault bands yet");
+      }
       out.traces.push_back(std::move(trace));
     }
+  }
+  // The triangles of a fault that ends on another, on the junction line's edges that its host's
+  // lips cross: in a fan from the opposite corner, through the crossings.
+  if (!junction_points.empty()) {
+    std::vector<FaultSurface::Triangle> split;
+    for (const auto& t : out.triangles) {
+      bool done = false;
+      for (int k = 0; k < 3 && !done; ++k) {
+        const std::int64_t u = t.corners[k], v = t.corners[(k + 1) % 3], w = t.corners[(k + 2) % 3];
+        auto it = junction_points.find({u, v});
+        bool reversed = false;
+        if (it == junction_points.end()) {
+          it = junction_points.find({v, u});
+          reversed = true;
+        }
+        if (it == junction_points.end()) continue;
+        std::vector<std::int64_t> fan{u};
+        if (reversed)
+          fan.insert(fan.end(), it->second.rbegin(), it->second.rend());
+        else
+          fan.insert(fan.end(), it->second.begin(), it->second.end());
+        fan.push_back(v);
+        for (std::size_t e = 0; e + 1 < fan.size(); ++e) split.push_back({{fan[e], fan[e + 1], w}, t.layers, t.tag});
+        done = true;
+      }
+      if (!done) split.push_back(t);
+    }
+    out.triangles = std::move(split);
   }
   return out;
 }
