@@ -131,28 +131,10 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
     for (const std::size_t h : cut) lip_points[h] = fault_lips[h].point;
     std::vector<std::int64_t> junction_line;
     std::map<std::int64_t, std::size_t> on_line;  // point -> its position on the line
-    std::map<std::int64_t, double> strike_at;     // a jump's points: one strike
-    auto s_id = [&](std::int64_t v) {
-      const auto it = strike_at.find(v);
-      return it != strike_at.end() ? it->second : s_of(mesh.point(v));
-    };
+    auto s_id = [&](std::int64_t v) { return s_of(mesh.point(v)); };
     if (const auto j = junction.find(f); j != junction.end())
       junction_line = meet_junction(j->second, lip_points, s_of, mesh, out, junction_points);
     for (std::size_t t = 0; t < junction_line.size(); ++t) on_line.emplace(junction_line[t], t);
-    // Where a lip jumps across the junction (two copies of one node and the crossings between
-    // them), its points take one strike, so that the lips' order along it is that down the line.
-    for (const std::size_t h : cut)
-      for (const auto& c : lip_points[h])
-        for (std::size_t t = 0; t < c.size();) {
-          std::size_t e = t;
-          while (e < c.size() && on_line.count(c[e]) != 0) ++e;
-          if (e - t >= 2) {
-            double mean = 0;
-            for (std::size_t u = t; u < e; ++u) mean += s_of(mesh.point(c[u])) / static_cast<double>(e - t);
-            for (std::size_t u = t; u < e; ++u) strike_at[c[u]] = mean;
-          }
-          t = std::max(e, t + 1);
-        }
     // z of a lip at strike position s, interpolated (s increases along every lip: checked).
     auto z_at = [&](const std::vector<std::int64_t>& lip, double s, bool& inside) {
       inside = false;

@@ -1,5 +1,7 @@
 #include "tetgen_fill.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
+
 #include "tetgen.hpp"
 #include "text_scanner.hpp"
 
@@ -149,6 +151,9 @@ struct PartOutput {
 // then fails to recover the facets it merged. With the paper's placement on modelA2 a part at
 // 150 x 150 needs 1e-12, one at 200 x 200 1e-16 (1e-10 to 1e-14 assert there).
 constexpr std::array<const char*, 3> kCoplanarity{"", "T1e-12", "T1e-16"};
+// A tetrahedron whose scaled Jacobian is below this is flat (the sliver TetGen leaves in modelA2's
+// bands at 200 x 200 has 7e-6).
+constexpr double kFlat = 1e-12;
 
 PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
                      const FillSettings& settings, const fs::path& folder, const std::string& stem,
@@ -197,6 +202,16 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
       if (out.nodes.points[3 * p + d] != mesh.points[static_cast<std::size_t>(out.ids[p]) * 3 + d])
         throw TetgenFailed("tetgen moved a point of the fault bands' surface");
   if (out.elements.cell_data.empty()) throw std::invalid_argument("tetgen gave the fault bands no region numbers");
+  // TetGen 1.5.0 can leave a flat tetrahedron where a facet's border has collinear points (on
+  // modelA5 at 200 x 200 three nodes of box_bottom's northern row, the middle one left hanging).
+  for (std::size_t t = 0; t < out.elements.connectivity.size(); t += 4) {
+    std::array<Vec3, 4> corner{};
+    for (std::size_t c = 0; c < 4; ++c)
+      for (std::size_t d = 0; d < 3; ++d)
+        corner[c][d] = out.nodes.points[static_cast<std::size_t>(out.elements.connectivity[t + c]) * 3 + d];
+    if (!(scaled_jacobian(CellType::tetra, corner) > kFlat))
+      throw TetgenFailed("tetgen left a flat tetrahedron in the fault bands");
+  }
   return out;
 }
 
