@@ -312,12 +312,12 @@ class Mesher(unittest.TestCase):
             # the junction moves 3 km along f1 between horizons, which one grid line cannot follow.
             "modelA5": ([], "stage 'match' (matchers.nearest) failed: horizon box_top: following the shared fault "
                         "chains folds quad", "try other cells, or placement: per_horizon"),
-            # With per_horizon the grids follow, and the fault bands name what they lack: f3 ends inside the
-            # model above its bottom horizon.
-            "modelA5 per_horizon": (["--set", "match.placement=per_horizon"],
-                                    "stage 'assemble' (assemblers.columns) failed: fault f3 on horizon box_bottom: "
-                                    "the fault does not cut the horizon (it ends inside the model before it)",
-                                    "not supported yet"),
+            # With per_horizon it meshes (test_bands_mesh_faults_that_meet), but at 60 x 60 f3's chain on
+            # box_top stops a node short of f1's.
+            "modelA5 per_horizon": (["--set", "match.placement=per_horizon", "--set", "grid.cells=[60,60]"],
+                                    "stage 'match' (matchers.nearest) failed: horizon box_top: fault f3 ends on "
+                                    "fault f1 at uv (-2.81399, 281.414) but its chain of grid nodes does not reach "
+                                    "that fault's", "refine the grid (cells)"),
         }
         for name, (args, message, tail) in cases.items():
             out = self.tmp / f"{name.split()[0]}.vtu"
@@ -503,6 +503,20 @@ class FaultBands(unittest.TestCase):
         plain, optimised = self.with_and_without_optimizer("modelA4")
         self.all_better(plain, optimised)
 
+    def test_bands_orthogonality_optimizer_on_model_a5(self):
+        """The same on modelA5 (f3 ends on f1), which the bands mesh since they follow a junction
+        line: every measure better but the columns' tilt P95 (4.4988 -> 4.5011 degrees): the 5 %
+        most tilted column edges are those at the matched nodes, which do not move."""
+        plain, optimised = self.with_and_without_optimizer("modelA5")
+        self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"] + 0.1)
+        for quantity in ("p5", "mean"):
+            self.assertGreater(optimised["orthogonality"][quantity], plain["orthogonality"][quantity], quantity)
+        self.assertLess(optimised["column_tilt"]["mean"], plain["column_tilt"]["mean"])
+        self.assertLess(optimised["column_tilt"]["p95"], plain["column_tilt"]["p95"] * 1.001)
+        self.assertLess(optimised["column_tilt"]["p95"], 10)
+        self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
+        self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
+
     def all_better(self, plain, optimised):
         """Issue 5's must-show: the worst quad, the 5th percentile and the mean of orthogonality up,
         the columns' mean and 95th percentile of tilt down, within the issue's bounds."""
@@ -576,6 +590,35 @@ class FaultBands(unittest.TestCase):
             stats = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(stats["cells_by_type"]["tetra"], 0)
             self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.75)
+
+    def test_bands_mesh_faults_that_meet(self):
+        """modelA5's f3 runs from the box's north side to f1, ends on it, and stops above box_bottom.
+        f3 is rebuilt first; its ends from the top down are the junction line on f1, where f1's lips
+        on the cut side jump by f3's throw (both copies of the junction node) and the other side's
+        lips cross it (a point on both); f1 is zipped on each side of that line, and below f3's
+        last lip the layer is one on both sides. Valid, conforming (no T-junction along the line),
+        the box's volume, both faults' faces tagged, at 50 and 100 cells a side."""
+        import vtk
+        from vtk.util.numpy_support import vtk_to_numpy
+        for cells in (50, 100):
+            out = self.tmp / f"a5-{cells}.vtu"
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA5")), str(out), "--set",
+                                "match.placement=per_horizon", "--set", f"grid.cells=[{cells},{cells}]"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            stats = self.check(out, BOX_VOLUME, 1e-3)
+            self.assertGreater(stats["cells_by_type"]["tetra"], 0)
+            self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.8)
+            reader = vtk.vtkXMLPolyDataReader()
+            reader.SetFileName(str(out.with_name(out.stem + "_faces.vtp")))
+            reader.Update()
+            faces = reader.GetOutput()
+            names = faces.GetFieldData().GetAbstractArray("face_tag_names")
+            tags = list(vtk_to_numpy(faces.GetCellData().GetArray("face_tag")))
+            for fault in ("f1", "f3"):
+                tag = [names.GetValue(k) for k in range(names.GetNumberOfValues())].index(fault)
+                self.assertGreater(tags.count(tag), 100, (cells, fault))
+
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result
