@@ -310,8 +310,9 @@ class Mesher(unittest.TestCase):
         cases = {
             # f3 ends on f1: sewn, flattened and matched (test_fault_junction). With the default placement
             # the junction moves 3 km along f1 between horizons, which one grid line cannot follow.
-            "modelA5": ([], "stage 'match' (matchers.nearest) failed: horizon box_top: following the shared fault "
-                        "chains folds quad", "try other cells, or placement: per_horizon"),
+            "modelA5": (["--set", "match.placement=shared"], "stage 'match' (matchers.nearest) failed: horizon "
+                        "box_top: following the shared fault chains folds quad", "try other cells, or placement: "
+                        "per_horizon"),
             # With per_horizon it meshes (test_bands_mesh_faults_that_meet), but at 60 x 60 f3's chain on
             # box_top stops a node short of f1's.
             "modelA5 per_horizon": (["--set", "match.placement=per_horizon", "--set", "grid.cells=[60,60]"],
@@ -597,15 +598,17 @@ class FaultBands(unittest.TestCase):
         on the cut side jump by f3's throw (both copies of the junction node) and the other side's
         lips cross it (a point on both); f1 is zipped on each side of that line, and below f3's
         last lip the layer is one on both sides. Valid, conforming (no T-junction along the line),
-        the box's volume, both faults' faces tagged, at 50 and 100 cells a side."""
+        the box's volume, both faults' faces tagged, at 50 and 100 cells a side. At 100 (the default)
+        plain `basinmesh mesh` gets there: placement auto finds that the shared chains fold."""
         import vtk
         from vtk.util.numpy_support import vtk_to_numpy
-        for cells in (50, 100):
+        for cells, args in ((50, ["--set", "match.placement=per_horizon", "--set", "grid.cells=[50,50]"]), (100, [])):
             out = self.tmp / f"a5-{cells}.vtu"
-            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA5")), str(out), "--set",
-                                "match.placement=per_horizon", "--set", f"grid.cells=[{cells},{cells}]"],
-                               capture_output=True, text=True)
+            r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA5")), str(out), *args], capture_output=True,
+                               text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual("placement auto: horizon box_top: following the shared fault chains folds quad" in r.stderr,
+                             not args)
             stats = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(stats["cells_by_type"]["tetra"], 0)
             self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.8)

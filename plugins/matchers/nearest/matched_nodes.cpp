@@ -486,7 +486,7 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
                         "moves too far between horizons for one grid line to follow it; try other cells, or "
                         "placement: per_horizon (assemblers.columns then fills fault bands)",
                         i, j, (*c[0])[0], (*c[0])[1]);
-          throw std::invalid_argument(where + buffer);
+          throw SharedChainsFold(where + buffer);
         }
     }
 }

@@ -6,12 +6,19 @@
 // angle past max_angle; then the other end moves. The moved nodes form a
 // chain of grid edges and quad diagonals: the fault's walls in the grid.
 #include <basinmesh/data/grid_stack.hpp>
+#include <stdexcept>
 
 namespace basinmesh::matching {
 
 struct MatchSettings {
   bool shared = true;        // one chain per fault, the same (i,j) on every horizon
   double max_angle = 160.0;  // degrees: no quad angle may pass it (nor fall below 180 - it)
+};
+
+// The shared chains cannot be followed: a fault's trace moves too far between horizons for one
+// grid line (placement per_horizon can).
+struct SharedChainsFold : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
 };
 
 struct MatchReport {

@@ -18,11 +18,15 @@ class NearestMatcher final : public Stage {
             "a chain of grid edges and quad diagonals, the fault's walls: mappers split the nodes on them, "
             "assemblers cut the quads along the diagonals. placement: shared computes each fault's chain once "
             "(on the first horizon it cuts) and moves the same (i,j) nodes onto every horizon's trace, so the "
-            "stack stays column-conforming; per_horizon matches each horizon on its own (the paper).")
+            "stack stays column-conforming; per_horizon matches each horizon on its own (the paper); auto is "
+            "shared unless a fault's trace moves too far between horizons for one grid line to follow it (the "
+            "shared chains fold a quad: modelA5's f3, whose junction with f1 moves 3 km), then per_horizon.")
         .input<GridStack>("grids", "grids in the unfolded plane")
         .output<GridStack>("grids", "the same grids, fault paths matched by grid nodes")
-        .param<std::string>("placement", "shared", "one chain per fault for the whole stack, or one per horizon")
-        .choices({"shared", "per_horizon"})
+        .param<std::string>("placement", "auto",
+                            "one chain per fault for the whole stack, one per horizon, or auto: shared where it "
+                            "can be followed, else per_horizon")
+        .choices({"auto", "shared", "per_horizon"})
         .param<double>("max_angle", 160.0, "largest quad angle a move may make (the smallest is 180 minus it)")
         .range(100, 179)
         .unit("deg");
@@ -30,10 +34,22 @@ class NearestMatcher final : public Stage {
 
   void run(RunContext& ctx) override {
     MatchSettings settings;
-    settings.shared = ctx.params().string("placement") == "shared";
+    const std::string placement = ctx.params().string("placement");
+    settings.shared = placement != "per_horizon";
     settings.max_angle = ctx.params().real("max_angle");
     MatchReport report;
-    auto grids = match_fault_paths(*ctx.in<GridStack>("grids"), settings, report);
+    const auto& in = *ctx.in<GridStack>("grids");
+    auto grids = [&] {
+      try {
+        return match_fault_paths(in, settings, report);
+      } catch (const SharedChainsFold& fold) {
+        if (placement != "auto") throw;
+        ctx.info(std::string("placement auto: ") + fold.what() + "; each horizon is matched on its own");
+        settings.shared = false;
+        report = {};
+        return match_fault_paths(in, settings, report);
+      }
+    }();
     ctx.info(std::to_string(report.moved) + " nodes moved onto fault paths, " + std::to_string(report.refused) +
              " crossings refused, " + std::to_string(report.diagonals) + " quads cut along a diagonal, 0 refined");
     ctx.out("grids", std::move(grids));
