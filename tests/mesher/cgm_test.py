@@ -313,12 +313,11 @@ class Mesher(unittest.TestCase):
             "modelA5": (["--set", "match.placement=shared"], "stage 'match' (matchers.nearest) failed: horizon "
                         "box_top: following the shared fault chains folds quad", "try other cells, or placement: "
                         "per_horizon"),
-            # With per_horizon it meshes (test_bands_mesh_faults_that_meet), but at 60 x 60 f3's chain on
-            # box_top stops a node short of f1's.
-            "modelA5 per_horizon": (["--set", "match.placement=per_horizon", "--set", "grid.cells=[60,60]"],
-                                    "stage 'match' (matchers.nearest) failed: horizon box_top: fault f3 ends on "
-                                    "fault f1 at uv (-2.81399, 281.414) but its chain of grid nodes does not reach "
-                                    "that fault's", "refine the grid (cells)"),
+            # With per_horizon it meshes (test_bands_mesh_faults_that_meet), but at 90 x 90 f3's chain on
+            # h2 steps back along the strike from the box side, 2.3 grid steps.
+            "modelA5 per_horizon": (["--set", "match.placement=per_horizon", "--set", "grid.cells=[90,90]"],
+                                    "stage 'assemble' (assemblers.columns) failed: fault f3 on horizon h2: its "
+                                    "trace turns back along the strike", "not supported in fault bands yet"),
         }
         for name, (args, message, tail) in cases.items():
             out = self.tmp / f"{name.split()[0]}.vtu"

@@ -277,13 +277,20 @@ class HorizonMatcher {
   // because the chain's last node stands too close to the junction, that node goes back and the
   // one before it tries (twice at most). Without a junction node the chain is left as it is.
   void end_on_junction(std::vector<std::size_t>& chain, const std::vector<std::size_t>& other, const Vec2& junction) {
-    for (int attempt = 0; attempt < 3 && chain.size() > 1; ++attempt) {
+    auto candidates_at = [&](std::size_t end) {  // the other chain's nodes next to it, nearest the junction first
       std::vector<std::size_t> candidates;
-      for (const std::size_t n : neighbours(chain.back()))
+      for (const std::size_t n : neighbours(end))
         if (std::find(other.begin(), other.end(), n) != other.end()) candidates.push_back(n);
       std::stable_sort(candidates.begin(), candidates.end(), [&](std::size_t a, std::size_t b) {
         return dist(g_.uv[a], junction) < dist(g_.uv[b], junction);
       });
+      return candidates;
+    };
+    const std::vector<std::size_t> whole = chain;
+    const std::vector<std::size_t> first = candidates_at(chain.back());
+    std::vector<std::pair<std::size_t, Vec2>> undone;  // the nodes taken back, and where they were
+    for (int attempt = 0; attempt < 3 && chain.size() > 1; ++attempt) {
+      const std::vector<std::size_t> candidates = candidates_at(chain.back());
       for (const std::size_t n : candidates) {
         const Vec2 old = g_.uv[n];
         g_.uv[n] = junction;
@@ -295,13 +302,25 @@ class HorizonMatcher {
       }
       const std::size_t last = chain.back();
       const auto from = moved_from_.find(last);
-      if (from == moved_from_.end()) return;
+      if (from == moved_from_.end()) break;
+      undone.emplace_back(last, g_.uv[last]);
       g_.uv[last] = from->second;
       g_.flags[last] &= static_cast<std::uint8_t>(~kFaultPath);
       moved_from_.erase(from);
       --report_.moved;
       chain.pop_back();
     }
+    // No node of the other chain can move onto the junction without folding a quad (modelA5 at
+    // 60 x 60): the whole chain ends on the nearest one where it stands, on the other's path.
+    if (first.empty()) return;
+    for (auto it = undone.rbegin(); it != undone.rend(); ++it) {
+      moved_from_[it->first] = g_.uv[it->first];
+      g_.uv[it->first] = it->second;
+      g_.flags[it->first] |= kFaultPath;
+      ++report_.moved;
+    }
+    chain = whole;
+    chain.push_back(first.front());
   }
 
   [[nodiscard]] bool quads_valid(std::size_t n) const {
