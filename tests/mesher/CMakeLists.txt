@@ -7,9 +7,10 @@ basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoo
 basinmesh_add_python_test(cgm_alignment mesher/cgm_test.py -k aligned)
 basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands)
 # The assembler's geometry: the apex of a column cell cut from one point (the deepest point of
-# its kernel), what the bands' pyramids must not cross, and cells that overlap.
-basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp cell_overlap_test.cpp triangle_obstacles_test.cpp LIBRARIES
-                    basinmesh_assembly_core)
+# its kernel), what the bands' pyramids must not cross, cells that overlap, and the box sides'
+# polygons cut into triangles.
+basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp cell_overlap_test.cpp planar_polygon_test.cpp
+                    triangle_obstacles_test.cpp LIBRARIES basinmesh_assembly_core)
 # Faults that meet: a horizon built by hand and modelA5's, where f3 ends on f1, sewn and flattened
 # one-to-one, and f3's grid chains ending on f1's.
 basinmesh_add_gtest(fault_junction SOURCES horizon_sewing_test.cpp fault_junction_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core

@@ -301,6 +301,7 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
     report.band_tetrahedra = fill_bands(surface, settings.fill, mesh, report.band_orphans, fill);
     report.band_parts_by_layer = fill.parts_by_layer;
     report.band_parts_tightened = fill.parts_tightened;
+    report.band_parts_as_polygons = fill.parts_as_polygons;
   }
   remove_unused_points(mesh);
   report.hexahedra = conformity.hexahedra;

@@ -20,14 +20,15 @@ struct AssemblySettings {
 
 struct AssemblyReport {
   std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
-  std::size_t split_cells = 0;           // column cells cut into pyramids and tets to meet the other side of a fault
-  std::size_t band_tetrahedra = 0;       // filled in by TetGen where fault walls move between horizons
-  std::size_t band_orphans = 0;          // of which slivers in no region, labelled by a neighbour
-  std::size_t band_parts_by_layer = 0;   // parts of the bands TetGen failed on, filled layer by layer
-  std::size_t band_parts_tightened = 0;  // parts filled whole with a tighter coplanarity tolerance
-  std::size_t lip_crossings = 0;         // where a lip crosses one of the fault's other side in the bands
-  std::size_t welded = 0;                // lip copies welded where a fault's throw changes sign (near its tip)
-  double largest_weld = 0;               // the largest move that welding made
+  std::size_t split_cells = 0;             // column cells cut into pyramids and tets to meet the other side of a fault
+  std::size_t band_tetrahedra = 0;         // filled in by TetGen where fault walls move between horizons
+  std::size_t band_orphans = 0;            // of which slivers in no region, labelled by a neighbour
+  std::size_t band_parts_by_layer = 0;     // parts of the bands TetGen failed on, filled layer by layer
+  std::size_t band_parts_tightened = 0;    // parts filled whole with a tighter coplanarity tolerance
+  std::size_t band_parts_as_polygons = 0;  // parts filled whole from the box sides' polygons as TetGen cuts them
+  std::size_t lip_crossings = 0;           // where a lip crosses one of the fault's other side in the bands
+  std::size_t welded = 0;                  // lip copies welded where a fault's throw changes sign (near its tip)
+  double largest_weld = 0;                 // the largest move that welding made
   double min_scaled_jacobian = 1;
   double volume = 0;
   std::size_t fault_faces = 0;  // cell faces on fault walls

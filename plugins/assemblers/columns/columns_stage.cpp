@@ -72,6 +72,10 @@ class ColumnAssembler final : public Stage {
                    (report.lip_crossings > 0 ? ", " + std::to_string(report.lip_crossings) +
                                                    " points where a fault's lips cross, both horizons meeting there"
                                              : std::string()) +
+                   (report.band_parts_as_polygons > 0
+                        ? ", " + std::to_string(report.band_parts_as_polygons) +
+                              " parts TetGen failed on filled again from the box sides' polygons"
+                        : std::string()) +
                    (report.band_parts_tightened > 0
                         ? ", " + std::to_string(report.band_parts_tightened) +
                               " parts TetGen failed on filled again with a tighter coplanarity tolerance"

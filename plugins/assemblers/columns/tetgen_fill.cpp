@@ -1,5 +1,7 @@
 #include "tetgen_fill.hpp"
 
+#include "planar_polygon.hpp"
+
 #include <basinmesh/data/cell_geometry.hpp>
 
 #include "tetgen.hpp"
@@ -138,12 +140,13 @@ std::vector<std::vector<std::size_t>> components(const VolumeMesh& mesh, const s
 }
 
 struct PartOutput {
-  std::vector<std::size_t> facets;  // PLC facet k is facets[k]
+  std::vector<std::size_t> facets;  // PLC facet k is (a piece of) facets[k]
   std::vector<std::int64_t> ids;    // PLC point k is mesh point ids[k]
   TetgenNodes nodes;
   TetgenElements elements;
   TetgenFaces faces;
   std::size_t tolerance = 0;  // the kCoplanarity TetGen took
+  bool own_triangles = true;  // the polygons given as our triangles (else TetGen's)
 };
 
 // TetGen's coplanarity tolerances (-T), tried in turn where its default (1e-8) fails: horizons
@@ -157,10 +160,10 @@ constexpr double kFlat = 1e-12;
 
 PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
                      const FillSettings& settings, const fs::path& folder, const std::string& stem,
-                     std::size_t tolerance) {
+                     std::size_t tolerance, bool own_triangles) {
   PartOutput out;
-  out.facets = part;
   out.tolerance = tolerance;
+  out.own_triangles = own_triangles;
   // The part as a surface of its own points (ascending mesh id: TetGen keeps its input points
   // first and in order), each facet numbered by its place in the part.
   std::map<std::int64_t, std::int64_t> local;
@@ -172,10 +175,23 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
     out.ids.push_back(v);
     surface.points.insert(surface.points.end(), mesh.points.begin() + 3 * v, mesh.points.begin() + 3 * v + 3);
   }
-  for (const std::size_t f : part) {
-    for (const auto v : facets[f].polygon) surface.face_connectivity.push_back(local.at(v));
+  auto add_facet = [&](std::size_t f, std::span<const std::int64_t> polygon) {
+    for (const auto v : polygon) surface.face_connectivity.push_back(local.at(v));
     surface.face_offsets.push_back(static_cast<std::int64_t>(surface.face_connectivity.size()));
     surface.face_tag.push_back(-1);
+    out.facets.push_back(f);
+  };
+  for (const std::size_t f : part) {
+    const auto& polygon = facets[f].polygon;
+    if (!own_triangles || polygon.size() == 3) {
+      add_facet(f, polygon);
+      continue;
+    }
+    try {
+      for (const auto& t : triangulate_planar(polygon, mesh)) add_facet(f, t);
+    } catch (const std::invalid_argument& e) {
+      throw TetgenFailed(e.what());
+    }
   }
   TetgenPlcOptions numbered;
   numbered.number_facets = true;
@@ -243,37 +259,46 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   std::vector<std::vector<PartOutput>> outputs(parts.size());
   std::vector<std::exception_ptr> errors(parts.size());
   std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> retried{0}, tight{0};
-  // A surface meshed with TetGen's default tolerance, else with the tighter ones in turn.
-  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem) {
+  std::atomic<std::size_t> retried{0}, tight{0}, polygons{0};
+  // A surface meshed with TetGen's default tolerance, else with the tighter ones in turn; its
+  // polygons (the box sides' pieces) as our triangles (planar_polygon.hpp) or as TetGen cuts them.
+  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool own) {
     for (std::size_t t = 0;; ++t) {
       try {
         return mesh_part(mesh, facets, facets_of, settings, folder.path(),
-                         stem + (t > 0 ? "_tight" + std::to_string(t) : ""), t);
+                         stem + (own ? "" : "_polygons") + (t > 0 ? "_tight" + std::to_string(t) : ""), t, own);
       } catch (const TetgenFailed&) {
         if (t + 1 == kCoplanarity.size()) throw;
       }
     }
   };
+  // Our triangles first, whole then layer by layer; then TetGen's, whole then layer by layer
+  // (TetGen 1.5.0 hangs on some of those polygons, and fails on some of our triangles).
   auto work = [&] {
     for (std::size_t p; (p = next++) < parts.size();) {
       const std::string stem = "bands" + std::to_string(p);
+      const auto layers = by_layer(facets, parts[p]);
       try {
-        outputs[p].push_back(mesh_either(parts[p], stem));
-        if (outputs[p].back().tolerance > 0) ++tight;
-        continue;
-      } catch (const TetgenFailed&) {
-        const auto layers = by_layer(facets, parts[p]);
-        if (layers.size() < 2) {
-          errors[p] = std::current_exception();
-          continue;
-        }
-        ++retried;
-        try {
-          for (std::size_t l = 0; l < layers.size(); ++l)
-            outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l)));
-        } catch (...) {
-          errors[p] = std::current_exception();
+        for (const bool own : {true, false}) {
+          try {
+            outputs[p] = {mesh_either(parts[p], stem, own)};
+            if (outputs[p].back().tolerance > 0) ++tight;
+            if (!own) ++polygons;
+            break;
+          } catch (const TetgenFailed&) {
+            if (layers.size() < 2 && !own) throw;
+          }
+          if (layers.size() < 2) continue;
+          try {
+            outputs[p].clear();
+            for (std::size_t l = 0; l < layers.size(); ++l)
+              outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l), own));
+            ++retried;
+            if (!own) ++polygons;
+            break;
+          } catch (const TetgenFailed&) {
+            if (!own) throw;
+          }
         }
       } catch (...) {
         errors[p] = std::current_exception();
@@ -290,6 +315,7 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   report.parts = parts.size();
   report.parts_by_layer = retried;
   report.parts_tightened = tight;
+  report.parts_as_polygons = polygons;
 
   // The parts in order: their new points after the mesh's, their regions numbered apart.
   std::int64_t first_new = static_cast<std::int64_t>(mesh.point_count());

@@ -24,13 +24,15 @@ struct FillResult {
 };
 
 struct FillReport {
-  std::size_t parts = 0;            // closed surfaces meshed side by side
-  std::size_t parts_by_layer = 0;   // of those, meshed again layer by layer after TetGen failed on them
-  std::size_t parts_tightened = 0;  // meshed whole with a tighter coplanarity tolerance after the default failed
+  std::size_t parts = 0;              // closed surfaces meshed side by side
+  std::size_t parts_by_layer = 0;     // of those, meshed again layer by layer after TetGen failed on them
+  std::size_t parts_tightened = 0;    // meshed whole with a tighter coplanarity tolerance after the default failed
+  std::size_t parts_as_polygons = 0;  // meshed whole from the polygons as TetGen triangulates them, ours failing
 };
 
-// Each closed part of the surface by its own TetGen; a part TetGen fails on, again with tighter
-// coplanarity tolerances (-T1e-12, then -T1e-16), then layer by layer. Throws std::runtime_error when TetGen is
+// Each closed part of the surface by its own TetGen, its polygons given as our triangles; a part
+// TetGen fails on, again with the polygons as TetGen triangulates them, with tighter coplanarity
+// tolerances (-T1e-12, then -T1e-16), then layer by layer. Throws std::runtime_error when TetGen is
 // missing, fails (its last message is quoted) or runs out of time; std::invalid_argument when its output does not keep
 // the given points.
 FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings,
