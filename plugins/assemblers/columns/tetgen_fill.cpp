@@ -104,7 +104,8 @@ void run(const std::string& program, const std::vector<std::string>& args, const
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw TetgenFailed("tetgen failed on the fault bands: " + last_lines(log) +
+    throw TetgenFailed("tetgen failed on the fault bands: " +
+                       (WIFSIGNALED(status) ? std::string(strsignal(WTERMSIG(status))) : last_lines(log)) +
                        " (with BASINMESH_KEEP_FILL=1 in the environment its input stays in " + folder.string() + ")");
 }
 
