@@ -430,15 +430,21 @@ class FaultBands(unittest.TestCase):
         """The paper's placement on modelA2 away from the default resolution. At 40 and 50 cells a
         side two faces of one band cell carried pyramids whose apexes crossed (or an apex crossed
         the fault): TetGen was given a surface that intersects itself and failed. At 150 TetGen
-        1.5.0 asserts in its boundary recovery on a part and on one of its layers, with its default
-        coplanarity tolerance; with a tight one (-T1e-12) it fills the part whole."""
-        for cells, tightened in (("[40,40]", False), ("[50,50]", False), ("[150,150]", True)):
+        1.5.0 asserted in its boundary recovery when it cut the box sides' polygons itself; it
+        fills our triangles of them with its default tolerance. At 50 it fails on our triangles of
+        one part, whatever the tolerance, and fills it from the polygons; at 200 likewise (a flat
+        tetrahedron), with a tight tolerance."""
+        polygons = "1 parts TetGen failed on filled again from the box sides' polygons"
+        tight = "1 parts TetGen failed on filled again with a tighter coplanarity tolerance"
+        for cells, fallback in (("[40,40]", ()), ("[50,50]", (polygons,)), ("[150,150]", ()),
+                                ("[200,200]", (polygons, tight))):
             out = self.tmp / f"a2-{cells[1:-1].replace(',', 'x')}.vtu"
             r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA2")), str(out), "--set",
                                 "match.placement=per_horizon", "--set", f"grid.cells={cells}"],
                                capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertEqual("filled again with a tighter coplanarity tolerance" in r.stderr, tightened, cells)
+            for what in (polygons, tight):
+                self.assertEqual(what in r.stderr, what in fallback, (cells, what))
             report = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.95, cells)
 
