@@ -1,11 +1,14 @@
 # The mesher end to end, judged by an independent checker written apart from it. The end-to-end
-# tests are split in four so that they run side by side (and stay short under the sanitizers).
+# tests are split so that they run side by side (and each stays within its time under the sanitizers).
 basinmesh_add_python_test(mesh_checker_selftest mesher/mesh_checker_selftest.py)
 basinmesh_add_python_test(cgm_synthetic mesher/cgm_test.py -k synthetic)
 basinmesh_add_python_test(cgm_models mesher/cgm_test.py -k modelA -k models)
 basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoothing)
 basinmesh_add_python_test(cgm_alignment mesher/cgm_test.py -k aligned)
-basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands)
+basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands_dipping -k bands_three -k bands_oblique -k bands_fill
+                          -k bands_fail)
+basinmesh_add_python_test(cgm_bands_models mesher/cgm_test.py -k bands_model -k bands_mesh)
+basinmesh_add_python_test(cgm_bands_optimizer mesher/cgm_test.py -k bands_orthogonality)
 # The assembler's geometry: the apex of a column cell cut from one point (the deepest point of
 # its kernel), what the bands' pyramids must not cross, cells that overlap, and the box sides'
 # polygons cut into triangles.
