@@ -235,7 +235,8 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
         // other side's lip jumps): no new point.
         const auto iu = std::find(upper.points.begin(), upper.points.end(), v0);
         const auto il = std::find(lower.points.begin(), lower.points.end(), v0);
-        const bool shared = g0 <= tolerance && iu != upper.points.end() && il != lower.points.end();
+        const bool shared = g0 <= tolerance && iu != upper.points.end() && il != lower.points.end() &&
+                            iu != upper.points.begin() && il != lower.points.begin();
         const std::size_t i =
             shared ? static_cast<std::size_t>(iu - upper.points.begin()) - 1 : segment(upper.points, s);
         const std::size_t j =
