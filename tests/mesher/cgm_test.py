@@ -504,24 +504,18 @@ class FaultBands(unittest.TestCase):
     def test_bands_orthogonality_optimizer_on_model_a4(self):
         """The same on modelA4, which the bands mesh since its crossing lips are rebuilt. With the
         columns weighed 10 times the corners (the old default) the orthogonality's P5 and mean got
-        worse there (P5 0.9883 -> 0.9842): the default weighs a degree of tilt like a degree of
-        corner, and every measure gets better."""
+        worse there (P5 0.9883 -> 0.9842); with the defaults every measure gets better."""
         plain, optimised = self.with_and_without_optimizer("modelA4")
         self.all_better(plain, optimised)
 
     def test_bands_orthogonality_optimizer_on_model_a5(self):
         """The same on modelA5 (f3 ends on f1), which the bands mesh since they follow a junction
-        line: every measure better but the columns' tilt P95 (4.4988 -> 4.5011 degrees): the 5 %
-        most tilted column edges are those at the matched nodes, which do not move."""
+        line. With a smoothed |tan| for the columns down to 0.06 degrees (tilt_epsilon 1e-3) the
+        columns' tilt P95 rose there (4.4988 -> 4.5011 degrees): the default 0.05 spreads the
+        straightening, and every measure gets better."""
         plain, optimised = self.with_and_without_optimizer("modelA5")
         self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"] + 0.1)
-        for quantity in ("p5", "mean"):
-            self.assertGreater(optimised["orthogonality"][quantity], plain["orthogonality"][quantity], quantity)
-        self.assertLess(optimised["column_tilt"]["mean"], plain["column_tilt"]["mean"])
-        self.assertLess(optimised["column_tilt"]["p95"], plain["column_tilt"]["p95"] * 1.001)
-        self.assertLess(optimised["column_tilt"]["p95"], 10)
-        self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
-        self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
+        self.all_better(plain, optimised)
 
     def all_better(self, plain, optimised):
         """Issue 5's must-show: the worst quad, the 5th percentile and the mean of orthogonality up,

@@ -226,7 +226,7 @@ double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector
 }
 
 double OrthogonalityObjective::column_sum(const std::vector<double>& z, std::vector<double>* g) const {
-  const double p = weights_.exponent, e2 = weights_.epsilon * weights_.epsilon;
+  const double p = weights_.exponent, e2 = weights_.tilt_epsilon * weights_.tilt_epsilon;
   double sum = 0;
   for (const Column& c : columns_) {
     const Vec3 a = at(c.top, z), b = at(c.bottom, z);

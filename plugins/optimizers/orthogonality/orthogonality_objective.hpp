@@ -4,12 +4,12 @@
 //   J(z) = sum over the corners of the whole quads free nodes touch of F(cos^2 theta)
 //        + verticality * sum over the column edges free nodes touch of F(tan^2 tilt)
 //        + stiffness * sum over the free nodes of |xy - xy_start|^2 / h^2,
-// F(x) = (x + epsilon^2)^exponent - epsilon^(2 exponent), theta the corner's angle in 3D, tilt
-// the column edge's angle to the vertical (|dxy|/dz, dz frozen at the start), h the mean edge
-// length in plan. F(x) = x is the sum of squares; exponent 1/2 with epsilon > 0 is a smoothed
-// |cos| and |tan|, which prefers a few bent corners (tilted columns) to many slightly bent ones.
-// Both terms measure an angle error the same way, so verticality = 1 weighs a degree of tilt like
-// a degree of corner.
+// F(x) = (x + epsilon^2)^exponent - epsilon^(2 exponent) (the columns with their own epsilon,
+// tilt_epsilon), theta the corner's angle in 3D, tilt the column edge's angle to the vertical
+// (|dxy|/dz, dz frozen at the start), h the mean edge length in plan. F(x) = x is the sum of
+// squares; exponent 1/2 is a smoothed |cos| and |tan|, quadratic below epsilon, which prefers a
+// few bent corners (tilted columns) to many slightly bent ones. Both terms measure an angle error
+// the same way, so verticality = 1 weighs a degree of tilt like a degree of corner.
 // A free node's height follows the plane of the horizon triangle under it (linearise: the
 // optimizer lands the nodes on their horizon between rounds), so the angles are those of the 3D
 // grid that analyzers.quality measures. J is +infinity where a quad, or a triangle of a quad a
@@ -45,6 +45,7 @@ struct ObjectiveWeights {
   double verticality = 1;  // of the column terms
   double stiffness = 1e-3;
   int threads = 1;
+  double tilt_epsilon = 1e-3;  // epsilon of the column terms' F
 };
 
 class OrthogonalityObjective {

@@ -104,8 +104,9 @@ void descend(GridStack& out, const OrthogonalitySettings& settings,
   std::vector<std::vector<std::uint8_t>> free(nh);
   smoothing::parallel_horizons(nh, settings.threads,
                                [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
-  OrthogonalityObjective objective(
-      out, free, {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness, settings.threads});
+  OrthogonalityObjective objective(out, free,
+                                   {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness,
+                                    settings.threads, settings.tilt_epsilon});
   const auto& nodes = objective.nodes();
   report.free = nodes.size();
   if (nodes.empty()) return;

@@ -22,8 +22,9 @@ namespace basinmesh::optimization {
 
 struct OrthogonalitySettings {
   double exponent = 0.5;              // of F (see the objective): with epsilon, a smoothed |.|
-  double epsilon = 1e-3;              // of F
-  double verticality = 1;             // weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)
+  double epsilon = 1e-3;              // of F for the corners
+  double tilt_epsilon = 0.05;         // of F for the columns
+  double verticality = 2;             // weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)
   double stiffness = 1e-3;            // the pull towards the start, per squared mean edge length
   bool free_fault_neighbours = true;  // the nodes beside a fault path move too
   double threshold = 1;               // quads with a worse orthogonality are straightened (1: all)

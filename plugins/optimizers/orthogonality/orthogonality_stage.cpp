@@ -29,12 +29,12 @@ class OrthogonalityOptimizer final : public Stage {
             "not depend on the thread count.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors moved")
-        .param<double>("verticality", 1.0,
-                       "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2): 1 weighs a degree of "
-                       "tilt like a degree of corner (the default: on modelA2 and modelA4 it betters the worst "
-                       "quad, the 5th percentile and the mean of orthogonality, and the columns' mean and 95th "
-                       "percentile of tilt); more straightens the columns further at the corners' expense (on "
-                       "modelA4, 2 lowers the orthogonality's 5th percentile)")
+        .param<double>("verticality", 2.0,
+                       "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2): with tilt_epsilon 0.05 "
+                       "(the defaults) it betters, on modelA2, modelA4 and modelA5 with placement per_horizon, the "
+                       "worst quad, the 5th percentile and the mean of orthogonality and the columns' mean and 95th "
+                       "percentile of tilt; more straightens the columns further at the corners' expense (on "
+                       "modelA5, 4 lowers the orthogonality's 5th percentile)")
         .range(0, 1e6)
         .param<double>("stiffness", 1e-3, "pull towards the start, per squared mean edge length")
         .range(0, 1e6)
@@ -44,7 +44,12 @@ class OrthogonalityOptimizer final : public Stage {
                        "and tilted columns to many slightly bent ones (the default: on modelA2 it is the one that "
                        "lowers no quantile of orthogonality)")
         .range(0.5, 8)
-        .param<double>("epsilon", 1e-3, "of F: where the smoothed |x| turns quadratic (a cosine, a tangent)")
+        .param<double>("epsilon", 1e-3, "of the corners' F: where the smoothed |x| turns quadratic (a cosine)")
+        .range(0, 1)
+        .param<double>("tilt_epsilon", 0.05,
+                       "of the columns' F: where the smoothed |x| turns quadratic (a tangent; 0.05 is 2.9 degrees): "
+                       "a smoothed |tan| would straighten most columns fully and let a few lean further (on modelA5 "
+                       "with 1e-3 the tilt's 95th percentile rose), squares below it spread the straightening")
         .range(0, 1)
         .param<std::string>("fault_neighbours", "auto",
                             "the nodes beside a fault path: free (they straighten the quads a matched node bent), "
@@ -77,6 +82,7 @@ class OrthogonalityOptimizer final : public Stage {
     settings.stiffness = p.real("stiffness");
     settings.exponent = p.real("exponent");
     settings.epsilon = p.real("epsilon");
+    settings.tilt_epsilon = p.real("tilt_epsilon");
     const std::string neighbours = p.string("fault_neighbours");
     const auto& in = *ctx.in<GridStack>("grids");
     settings.free_fault_neighbours = neighbours == "free" || (neighbours == "auto" && fault_walls_move(in));
