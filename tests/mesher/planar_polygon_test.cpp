@@ -68,7 +68,8 @@ TEST(PlanarPolygon, AFlatCornerIsNoEarTip) {
   }
 }
 
-TEST(PlanarPolygon, APolygonThatCrossesItselfIsRefused) {
+TEST(PlanarPolygon, APolygonWithNoEarIsRefused) {
+  // A bow tie: its two halves turn opposite ways, its area is nil, and no corner is an ear.
   const VolumeMesh mesh = north_side({{0, 0}, {100, -100}, {100, 0}, {0, -100}});
   EXPECT_EQ(test::refusal_of([&] { triangulate_planar(all(mesh), mesh); }),
             "a fault band's polygon on a box side is not simple");

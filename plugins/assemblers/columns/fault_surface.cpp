@@ -103,6 +103,11 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
             host[f][static_cast<std::size_t>(end)] = static_cast<std::int32_t>(g);
       }
     }
+  for (std::size_t f = 0; f < nf; ++f)
+    for (const std::int32_t g : host[f])
+      if (g >= 0 && (host[static_cast<std::size_t>(g)][0] >= 0 || host[static_cast<std::size_t>(g)][1] >= 0))
+        throw std::invalid_argument("fault " + grids.model->faults[static_cast<std::size_t>(g)].name +
+                                    " ends on a fault and another ends on it, not supported in fault bands yet");
   std::vector<std::size_t> sequence;  // faults that end on another first
   for (std::size_t f = 0; f < nf; ++f)
     if (host[f][0] >= 0 || host[f][1] >= 0) sequence.push_back(f);
@@ -114,10 +119,6 @@ FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, Volum
   std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>> junction_points;
   for (const std::size_t f : sequence) {
     const auto& fault_lips = lips[f];
-    const bool ends_on_another = host[f][0] >= 0 || host[f][1] >= 0;
-    if (ends_on_another && junction.count(f) != 0)
-      throw std::invalid_argument("fault " + grids.model->faults[f].name +
-                                  " ends on a fault and another ends on it, not supported in fault bands yet");
     std::vector<std::size_t> cut;  // the horizons the fault cuts, from the top down
     for (std::size_t h = 0; h < nh; ++h)
       if (!fault_lips[h].nodes.empty()) cut.push_back(h);

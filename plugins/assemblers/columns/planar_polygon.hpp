@@ -12,7 +12,8 @@ namespace basinmesh::assembly {
 
 // Ear clipping in the polygon's plane, the ear with the largest smallest angle first; collinear
 // border points stay corners of the triangles. The triangles keep the polygon's orientation.
-// Throws std::invalid_argument for a polygon that is not simple.
+// Throws std::invalid_argument where no ear is left: a polygon that crosses itself or has no area
+// (not every polygon that crosses itself is caught; the bands' box-side pieces are simple).
 std::vector<std::array<std::int64_t, 3>> triangulate_planar(const std::vector<std::int64_t>& polygon,
                                                             const VolumeMesh& mesh);
 

@@ -159,12 +159,34 @@ constexpr std::array<const char*, 3> kCoplanarity{"", "T1e-12", "T1e-16"};
 // bands at 200 x 200 has 7e-6).
 constexpr double kFlat = 1e-12;
 
+// The facets' polygons (the box sides' pieces) as our triangles (planar_polygon.hpp), cut once
+// for every attempt; a polygon that has none leaves its list empty and says why.
+struct OwnTriangles {
+  std::vector<std::vector<std::array<std::int64_t, 3>>> of;  // per facet of more than three points
+  std::string refusal;
+};
+
+OwnTriangles own_triangles_of(const VolumeMesh& mesh, const std::vector<BandFacet>& facets) {
+  OwnTriangles out;
+  out.of.resize(facets.size());
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    if (facets[f].polygon.size() == 3) continue;
+    try {
+      out.of[f] = triangulate_planar(facets[f].polygon, mesh);
+    } catch (const std::invalid_argument& e) {
+      out.refusal = e.what();
+    }
+  }
+  return out;
+}
+
+// own: the polygons as our triangles, or nullptr: as given (TetGen cuts them).
 PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
                      const FillSettings& settings, const fs::path& folder, const std::string& stem,
-                     std::size_t tolerance, bool own_triangles) {
+                     std::size_t tolerance, const OwnTriangles* own) {
   PartOutput out;
   out.tolerance = tolerance;
-  out.own_triangles = own_triangles;
+  out.own_triangles = own != nullptr;
   // The part as a surface of its own points (ascending mesh id: TetGen keeps its input points
   // first and in order), each facet numbered by its place in the part.
   std::map<std::int64_t, std::int64_t> local;
@@ -184,15 +206,12 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
   };
   for (const std::size_t f : part) {
     const auto& polygon = facets[f].polygon;
-    if (!own_triangles || polygon.size() == 3) {
+    if (!own || polygon.size() == 3) {
       add_facet(f, polygon);
       continue;
     }
-    try {
-      for (const auto& t : triangulate_planar(polygon, mesh)) add_facet(f, t);
-    } catch (const std::invalid_argument& e) {
-      throw TetgenFailed(e.what());
-    }
+    if (own->of[f].empty()) throw TetgenFailed(own->refusal);
+    for (const auto& t : own->of[f]) add_facet(f, t);
   }
   TetgenPlcOptions numbered;
   numbered.number_facets = true;
@@ -261,13 +280,15 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   std::vector<std::exception_ptr> errors(parts.size());
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> retried{0}, tight{0}, polygons{0};
+  const OwnTriangles ours = own_triangles_of(mesh, facets);
   // A surface meshed with TetGen's default tolerance, else with the tighter ones in turn; its
   // polygons (the box sides' pieces) as our triangles (planar_polygon.hpp) or as TetGen cuts them.
   auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool own) {
     for (std::size_t t = 0;; ++t) {
       try {
         return mesh_part(mesh, facets, facets_of, settings, folder.path(),
-                         stem + (own ? "" : "_polygons") + (t > 0 ? "_tight" + std::to_string(t) : ""), t, own);
+                         stem + (own ? "" : "_polygons") + (t > 0 ? "_tight" + std::to_string(t) : ""), t,
+                         own ? &ours : nullptr);
       } catch (const TetgenFailed&) {
         if (t + 1 == kCoplanarity.size()) throw;
       }
