@@ -313,9 +313,11 @@ class Mesher(unittest.TestCase):
             "modelA5": (["--set", "match.placement=shared"], "stage 'match' (matchers.nearest) failed: horizon "
                         "box_top: following the shared fault chains folds quad", "try other cells, or placement: "
                         "per_horizon"),
-            # With per_horizon it meshes (test_bands_mesh_faults_that_meet), but at 90 x 90 f3's chain on
-            # h2 steps back along the strike from the box side, 2.3 grid steps.
-            "modelA5 per_horizon": (["--set", "match.placement=per_horizon", "--set", "grid.cells=[90,90]"],
+            # With per_horizon it meshes (test_bands_mesh_faults_that_meet). At 90 x 90 no node of f1's
+            # chain on h2 can take f3's junction: without the matcher's refinement f3's chain ends on the
+            # nearest one, 1.7 grid steps back along f3's strike, which the fault bands refuse.
+            "modelA5 per_horizon": (["--set", "match.placement=per_horizon", "--set", "grid.cells=[90,90]", "--set",
+                                     "match.max_refinements=0"],
                                     "stage 'assemble' (assemblers.columns) failed: fault f3 on horizon h2: its "
                                     "trace turns back along the strike", "not supported in fault bands yet"),
         }
@@ -597,17 +599,24 @@ class FaultBands(unittest.TestCase):
         on the cut side jump by f3's throw (both copies of the junction node) and the other side's
         lips cross it (a point on both); f1 is zipped on each side of that line, and below f3's
         last lip the layer is one on both sides. Valid, conforming (no T-junction along the line),
-        the box's volume, both faults' faces tagged, at 50 and 100 cells a side. At 100 (the default)
-        plain `basinmesh mesh` gets there: placement auto finds that the shared chains fold."""
+        the box's volume, both faults' faces tagged, at 50, 90 and 100 cells a side. At 100 (the
+        default) plain `basinmesh mesh` gets there: placement auto finds that the shared chains fold.
+        At 90 no node of f1's chain can take the junction on h2: the matcher inserts a column and a
+        row through its cell on every horizon, and one can."""
         import vtk
         from vtk.util.numpy_support import vtk_to_numpy
-        for cells, args in ((50, ["--set", "match.placement=per_horizon", "--set", "grid.cells=[50,50]"]), (100, [])):
+        per_horizon = ["--set", "match.placement=per_horizon"]
+        for cells, args, refined in ((50, [*per_horizon, "--set", "grid.cells=[50,50]"], "0 grid lines inserted"),
+                                     (90, [*per_horizon, "--set", "grid.cells=[90,90]"],
+                                      "2 grid lines inserted (refined): 92 x 92 nodes"),
+                                     (100, [], "0 grid lines inserted")):
             out = self.tmp / f"a5-{cells}.vtu"
             r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA5")), str(out), *args], capture_output=True,
                                text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual("placement auto: horizon box_top: following the shared fault chains folds quad" in r.stderr,
                              not args)
+            self.assertIn(refined, r.stderr)
             stats = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(stats["cells_by_type"]["tetra"], 0)
             self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.8)

@@ -1,17 +1,14 @@
 #include "coons_grid.hpp"
 
+#include <basinmesh/data/plane.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace basinmesh::gridding {
-namespace {
 
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-
-}  // namespace
+using plane::cross;
 
 std::vector<Vec2> sample_side(const Polyline2& border, std::size_t a, std::size_t b, std::uint32_t n) {
   const auto& p = border.points;

@@ -1,5 +1,9 @@
 #include "matched_nodes.hpp"
 
+#include "grid_refinement.hpp"
+
+#include <basinmesh/data/plane.hpp>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -16,10 +20,8 @@
 namespace basinmesh::matching {
 namespace {
 
-double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
-  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-}
-double dist(const Vec2& a, const Vec2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+using plane::cross;
+constexpr auto dist = plane::distance;
 
 struct Crossing {
   double s;  // position along the path: segment index + fraction
@@ -39,11 +41,23 @@ bool intersect(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, doubl
   return tp >= 0 && tp < 1 && ta >= 0 && ta <= 1;
 }
 
+// Where a fault would match better with more grid nodes: a junction no node could reach.
+struct Refinement {
+  std::size_t horizon;
+  Vec2 at;
+};
+
 class HorizonMatcher {
  public:
   HorizonMatcher(const GridStack& grids, HorizonGrid& grid, const MatchSettings& settings, MatchReport& report,
-                 std::string where)
-      : grids_(grids), g_(grid), settings_(settings), report_(report), where_(std::move(where)) {
+                 std::size_t horizon, std::string where, std::optional<Refinement>* wish = nullptr)
+      : grids_(grids),
+        g_(grid),
+        settings_(settings),
+        report_(report),
+        horizon_(horizon),
+        where_(std::move(where)),
+        wish_(wish) {
     const double rad = settings.max_angle * std::numbers::pi / 180.0;
     cos_max_ = std::cos(rad);
   }
@@ -184,7 +198,8 @@ class HorizonMatcher {
                       ": fault %s leaves a gap between matched nodes (%u,%u) and (%u,%u) near uv (%.6g, %.6g): "
                       "a crossing could not move either end; refine the grid (cells) or raise max_angle",
                       fault_name.c_str(), ia, ja, ib, jb, g_.uv[a][0], g_.uv[a][1]);
-        throw std::invalid_argument(where_ + buffer);
+        throw TooFewNodes(where_ + buffer, horizon_,
+                          {(g_.uv[a][0] + g_.uv[b][0]) / 2, (g_.uv[a][1] + g_.uv[b][1]) / 2});
       }
     }
     report_.chain_nodes += chain.size();
@@ -311,8 +326,10 @@ class HorizonMatcher {
       chain.pop_back();
     }
     // No node of the other chain can move onto the junction without folding a quad (modelA5 at
-    // 60 x 60): the whole chain ends on the nearest one where it stands, on the other's path.
+    // 60 x 60): the whole chain ends on the nearest one where it stands, on the other's path, and
+    // the grid is refined there if it may be.
     if (first.empty()) return;
+    if (wish_ && !*wish_) *wish_ = Refinement{horizon_, junction};
     for (auto it = undone.rbegin(); it != undone.rend(); ++it) {
       moved_from_[it->first] = g_.uv[it->first];
       g_.uv[it->first] = it->second;
@@ -348,7 +365,9 @@ class HorizonMatcher {
   HorizonGrid& g_;
   const MatchSettings& settings_;
   MatchReport& report_;
+  std::size_t horizon_;
   std::string where_;
+  std::optional<Refinement>* wish_;
   double cos_max_ = -1;
   std::map<std::size_t, Vec2> moved_from_;  // where the nodes this matcher moved stood
 };
@@ -376,6 +395,23 @@ std::size_t nearest_border_node(const GridStack& grids, const HorizonGrid& g, co
       best = n;
     }
   return best;
+}
+
+// The point halfway along a path.
+Vec2 middle_of(const Polyline2& path) {
+  const auto& p = path.points;
+  double total = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) total += dist(p[k - 1], p[k]);
+  double s = 0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const double l = dist(p[k - 1], p[k]);
+    if (s + l >= total / 2 && l > 0) {
+      const double f = (total / 2 - s) / l;
+      return {p[k - 1][0] + f * (p[k][0] - p[k - 1][0]), p[k - 1][1] + f * (p[k][1] - p[k - 1][1])};
+    }
+    s += l;
+  }
+  return p.front();
 }
 
 // The path oriented like the reference path (same end first).
@@ -510,9 +546,8 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
     }
 }
 
-}  // namespace
-
-GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report) {
+GridStack match_once(const GridStack& grids, const MatchSettings& settings, MatchReport& report,
+                     std::optional<Refinement>& wish) {
   GridStack out = grids;
   const auto& unfolded = *grids.unfolded;
   const auto& model = *grids.model;
@@ -534,13 +569,13 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
     const Vec2& junction = path.path.points.back();
     char buffer[96];
     std::snprintf(buffer, sizeof buffer, " at uv (%.6g, %.6g)", junction[0], junction[1]);
-    throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " ends on fault " + name(path.ends_on) +
-                                buffer +
-                                " but its chain of grid nodes does not reach that fault's: refine the grid (cells)");
+    throw TooFewNodes(where(h) + ": fault " + name(path.fault) + " ends on fault " + name(path.ends_on) + buffer +
+                          " but its chain of grid nodes does not reach that fault's: refine the grid (cells)",
+                      h, junction);
   };
   if (!settings.shared) {
     for (std::size_t h = 0; h < nh; ++h) {
-      HorizonMatcher matcher(out, out.horizons[h], settings, report, where(h));
+      HorizonMatcher matcher(out, out.horizons[h], settings, report, h, where(h), &wish);
       std::map<std::int32_t, std::vector<std::size_t>> chains;
       for (const FaultPath* path : in_order(unfolded.horizons[h].fault_paths)) {
         const auto other = chains.find(path->ends_on);
@@ -549,8 +584,9 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
                                       name(path->ends_on) + ", which ends on another fault too: not supported yet");
         auto chain = matcher.match(path->path, path->ends_inside, other != chains.end() ? &other->second : nullptr);
         if (chain.size() < 2)
-          throw std::invalid_argument(where(h) + ": fault " + name(path->fault) +
-                                      " moved fewer than two grid nodes: refine the grid (cells)");
+          throw TooFewNodes(
+              where(h) + ": fault " + name(path->fault) + " moved fewer than two grid nodes: refine the grid (cells)",
+              h, middle_of(path->path));
         if (other != chains.end()) check_junction(h, *path, chain, other->second);
         matcher.wall(chain, static_cast<std::int16_t>(path->fault), name(path->fault));
         chains[path->fault] = std::move(chain);
@@ -608,7 +644,7 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
   for (const std::int32_t f : order) {
     const std::size_t h = reference.at(f);
     if (scratch[h].uv.empty()) scratch[h] = grids.horizons[h];
-    HorizonMatcher matcher(out, scratch[h], settings, report, where(h));
+    HorizonMatcher matcher(out, scratch[h], settings, report, h, where(h), &wish);
     const auto other = ends_on.count(f) ? chains.find(ends_on.at(f)) : chains.end();
     bool found = false;
     for (const auto& path : unfolded.horizons[h].fault_paths) {
@@ -617,8 +653,8 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
       Chain c;
       c.nodes = matcher.match(path.path, path.ends_inside, other != chains.end() ? &other->second.nodes : nullptr);
       if (c.nodes.size() < 2)
-        throw std::invalid_argument(where(h) + ": fault " + name(f) +
-                                    " moved fewer than two grid nodes: refine the grid (cells)");
+        throw TooFewNodes(where(h) + ": fault " + name(f) + " moved fewer than two grid nodes: refine the grid (cells)",
+                          h, middle_of(path.path));
       if (other != chains.end()) check_junction(h, path, c.nodes, other->second.nodes);
       c.fraction = HorizonMatcher::fractions(c.nodes, scratch[h], path.path);
       c.path = path.path;
@@ -633,7 +669,7 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
   FollowSolver solver;
   for (std::size_t h = 0; h < nh; ++h) {
     HorizonGrid& g = out.horizons[h];
-    HorizonMatcher matcher(out, g, settings, report, where(h));
+    HorizonMatcher matcher(out, g, settings, report, h, where(h));
     for (const auto& path : unfolded.horizons[h].fault_paths) {
       const Chain& c = chains.at(path.fault);
       if (!path.ends_inside) {
@@ -680,6 +716,34 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
     follow_moved_nodes(out, grids.horizons[h], g, where(h), solver);
   }
   return out;
+}
+
+}  // namespace
+
+// Matched, and where too few nodes let a fault match, the grid refined there and matched again:
+// a column and a row through that cell on every horizon, max_refinements times at most.
+GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report) {
+  GridStack base = grids;
+  for (std::uint32_t round = 0;; ++round) {
+    MatchReport attempt;
+    attempt.refined = 2 * round;
+    std::optional<Refinement> wish;
+    try {
+      GridStack out = match_once(base, settings, attempt, wish);
+      if (!wish || round == settings.max_refinements) {
+        report = attempt;
+        return out;
+      }
+    } catch (const TooFewNodes& few) {
+      if (round == settings.max_refinements)
+        throw std::invalid_argument(
+            std::string(few.what()) +
+            (round > 0 ? " (after " + std::to_string(2 * round) + " grid lines inserted)" : ""));
+      wish = Refinement{few.horizon, few.at};
+    }
+    const auto [i, j] = cell_containing(base, wish->horizon, wish->at);
+    base = insert_row(insert_column(base, i), j);
+  }
 }
 
 }  // namespace basinmesh::matching

@@ -11,8 +11,9 @@
 namespace basinmesh::matching {
 
 struct MatchSettings {
-  bool shared = true;        // one chain per fault, the same (i,j) on every horizon
-  double max_angle = 160.0;  // degrees: no quad angle may pass it (nor fall below 180 - it)
+  bool shared = true;                 // one chain per fault, the same (i,j) on every horizon
+  double max_angle = 160.0;           // degrees: no quad angle may pass it (nor fall below 180 - it)
+  std::uint32_t max_refinements = 4;  // rounds of a column and a row inserted where nodes are too few
 };
 
 // The shared chains cannot be followed: a fault's trace moves too far between horizons for one
@@ -26,9 +27,11 @@ struct MatchReport {
   std::size_t refused = 0;  // crossings where neither end could move
   std::size_t chain_nodes = 0;
   std::size_t diagonals = 0;  // quads a fault cuts along a diagonal
+  std::size_t refined = 0;    // grid lines inserted, on every horizon
 };
 
-// Throws std::invalid_argument when a fault's chain has a gap, naming where.
+// Throws std::invalid_argument when a fault's chain has a gap, naming where, that refining the
+// grid there max_refinements times did not close.
 GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report);
 
 }  // namespace basinmesh::matching

@@ -16,7 +16,10 @@ class NearestMatcher final : public Stage {
             "neither can the crossing is refused (counted). A path's ends on the border move the nearer border "
             "node along the border; a fault ending inside moves the node next to its tip. The moved nodes form "
             "a chain of grid edges and quad diagonals, the fault's walls: mappers split the nodes on them, "
-            "assemblers cut the quads along the diagonals. placement: shared computes each fault's chain once "
+            "assemblers cut the quads along the diagonals. Where a fault finds too few nodes (its chain has a gap, "
+            "no node can reach the fault it ends on), the grid is refined there: a column and a row through that "
+            "cell, inserted on every horizon so that the columns stay, then the match runs again (max_refinements "
+            "rounds). placement: shared computes each fault's chain once "
             "(on the first horizon it cuts) and moves the same (i,j) nodes onto every horizon's trace, so the "
             "stack stays column-conforming; per_horizon matches each horizon on its own (the paper); auto is "
             "shared unless a fault's trace moves too far between horizons for one grid line to follow it (the "
@@ -29,7 +32,12 @@ class NearestMatcher final : public Stage {
         .choices({"auto", "shared", "per_horizon"})
         .param<double>("max_angle", 160.0, "largest quad angle a move may make (the smallest is 180 minus it)")
         .range(100, 179)
-        .unit("deg");
+        .unit("deg")
+        .param<std::int64_t>("max_refinements", 4,
+                             "rounds of local refinement: where a fault finds too few grid nodes (a gap in its "
+                             "chain, a junction no node can reach), a column and a row are inserted through that "
+                             "cell on every horizon and the match runs again")
+        .range(0, 64);
   }
 
   void run(RunContext& ctx) override {
@@ -37,6 +45,7 @@ class NearestMatcher final : public Stage {
     const std::string placement = ctx.params().string("placement");
     settings.shared = placement != "per_horizon";
     settings.max_angle = ctx.params().real("max_angle");
+    settings.max_refinements = static_cast<std::uint32_t>(ctx.params().integer("max_refinements"));
     MatchReport report;
     const auto& in = *ctx.in<GridStack>("grids");
     auto grids = [&] {
@@ -51,7 +60,9 @@ class NearestMatcher final : public Stage {
       }
     }();
     ctx.info(std::to_string(report.moved) + " nodes moved onto fault paths, " + std::to_string(report.refused) +
-             " crossings refused, " + std::to_string(report.diagonals) + " quads cut along a diagonal, 0 refined");
+             " crossings refused, " + std::to_string(report.diagonals) + " quads cut along a diagonal, " +
+             std::to_string(report.refined) + " grid lines inserted (refined)" +
+             (report.refined > 0 ? ": " + std::to_string(grids.ni) + " x " + std::to_string(grids.nj) + " nodes" : ""));
     ctx.out("grids", std::move(grids));
   }
 };
