@@ -5,6 +5,7 @@ import json
 import os
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 from html.parser import HTMLParser
@@ -211,6 +212,37 @@ class AbSmoothing(unittest.TestCase):
             for d in metrics["orthogonality"]["deltas"]:
                 self.assertTrue(d["paired"], d)
                 self.assertGreater(d["improved"] + d["worsened"], 0, d)
+
+
+class AbUnfolding(unittest.TestCase):
+    """workflows/ab-unfolding.yaml as shipped, on modelA2 with the paper's placement: the mean-value
+    flattening against the plan projection. The projection puts a grid node at one plan position on
+    every horizon: its columns lean less (mean and 95th percentile). The flattening keeps the dipping
+    horizons' own shape: its quads are nearer right angles in 3D (5th percentile and mean). Both
+    meshes valid and conforming by the independent checker, with the box's volume."""
+
+    def test_harmonic_against_projection_on_modelA2(self):
+        if not (SOURCE.parent / "shared" / "data" / "ringmesh" / "modelA2.ml").exists():
+            self.skipTest("../shared/data/ringmesh/modelA2.ml is not beside the checkout")
+        sys.path.insert(0, str(SOURCE / "tests" / "mesher"))
+        import mesh_checker
+        with tempfile.TemporaryDirectory(prefix="basinmesh-ab-") as work:
+            r = subprocess.run([BIN, "run", str(SOURCE / "workflows" / "ab-unfolding.yaml")], cwd=work,
+                               capture_output=True, text=True, timeout=900)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            out = Path(work) / "ab-unfolding"
+            for name in ("harmonic", "projection"):
+                report = mesh_checker.check(str(out / f"{name}.vtu"), expect_volume=7.76228600459e11, volume_rtol=1e-6)
+                self.assertTrue(report["ok"], (name, report["violations"]))
+            j = json.loads((out / "report.json").read_text())
+            self.assertEqual(j["variants"], ["harmonic_quality", "projection_quality"])
+            metrics = {m["name"]: m["statistics"] for m in j["metrics"]}
+            tilt, orthogonality = metrics["column_tilt"], metrics["orthogonality"]
+            for q in ("mean", "p95"):
+                self.assertEqual(tilt[q]["best"], ["projection_quality"], q)
+                self.assertLess(tilt[q]["values"]["projection_quality"], 0.7 * tilt[q]["values"]["harmonic_quality"])
+            for q in ("p5", "mean"):
+                self.assertEqual(orthogonality[q]["best"], ["harmonic_quality"], q)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,9 @@ basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp cell_overlap_
 # one-to-one, and f3's grid chains ending on f1's.
 basinmesh_add_gtest(fault_junction SOURCES horizon_sewing_test.cpp fault_junction_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core
                     basinmesh_coons_core basinmesh_match_core basinmesh_map_core)
+# unfolders.projection: the plan view of each horizon, its fault gaps closed.
+basinmesh_add_gtest(projection_unfolding SOURCES projection_unfolding_test.cpp LIBRARIES basinmesh_unfold_core
+                    basinmesh_gocad_core)
 # matchers.nearest's local refinement: grid lines inserted through one cell of every horizon.
 basinmesh_add_gtest(grid_refinement SOURCES grid_refinement_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core
                     basinmesh_coons_core basinmesh_match_core)

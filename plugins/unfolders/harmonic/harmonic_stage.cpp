@@ -22,7 +22,7 @@ class HarmonicUnfolder final : public Stage {
             "the mean of its free traces, the same on every horizon, so that one grid line follows the fault "
             "through the stack (the grid leans with a dipping fault, few cut cells); own keeps each horizon's "
             "free trace (columns stay vertical, the matcher places each horizon on its own). Faults that end "
-            "inside a horizon are sewn from their tip; faults that meet, and holes, are refused.")
+            "inside a horizon are sewn from their tip, a fault that ends on another to it; holes are refused.")
         .input<BasinModel>("model", "horizons with every border edge tagged with its fault or boundary")
         .output<UnfoldedModel>("model", "every horizon in 2D, with its fault paths and its border")
         .param<std::string>("fault_paths", "own", "where each horizon's fault traces go in the unfolded plane")
@@ -38,15 +38,9 @@ class HarmonicUnfolder final : public Stage {
       ctx.check_cancelled();
       ctx.progress(f);
     });
-    std::size_t triangles = 0, paths = 0;
-    for (const auto& h : unfolded.horizons) {
-      triangles += h.triangles.size();
-      paths += h.fault_paths.size();
-    }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    ctx.info(std::to_string(unfolded.horizons.size()) + " horizons unfolded (" + std::to_string(triangles) +
-             " triangles, " + std::to_string(paths) + " fault paths) in " + std::to_string(static_cast<long>(ms)) +
-             " ms");
+    ctx.info(std::to_string(unfolded.horizons.size()) + " horizons unfolded (" + counts(unfolded) + ") in " +
+             std::to_string(static_cast<long>(ms)) + " ms");
     ctx.out("model", std::move(unfolded));
   }
 };

@@ -2,6 +2,7 @@
 
 #include "horizon_sewing.hpp"
 #include "mean_value_embedding.hpp"
+#include "projected_embedding.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@ namespace basinmesh::unfolding {
 namespace {
 
 constexpr std::size_t kReferenceSamples = 513;
+constexpr int kUntangleRings = 8;  // the widest patch the projection's folds are placed again in
 
 std::string at(const Vec3& p) {
   char buffer[96];
@@ -172,9 +174,71 @@ std::size_t flip_held_triangles(SewnHorizon& sewn) {
   return flips;
 }
 
-void embed(Work& w, const std::vector<std::optional<Vec2>>& fixed, const std::string& advice) {
+// For the projection the Coons corners are where the border turns most seen from above (the box's
+// corners, whether or not its sides run along x and y), the first the one nearest the xy box's SW.
+void find_turning_corners(Work& w, const Box& box) {
+  auto& border = w.sewn.border;
+  const std::size_t n = border.size();
+  auto xy = [&](std::size_t k) {
+    const Vec3& p = w.sewn.vertex_xyz[border[k % n]];
+    return Vec2{p[0], p[1]};
+  };
+  std::vector<std::pair<double, std::size_t>> turn;  // (minus the turning angle, position)
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec2 a = xy(k + n - 1), o = xy(k), b = xy(k + 1);
+    const double ux = o[0] - a[0], uy = o[1] - a[1], vx = b[0] - o[0], vy = b[1] - o[1];
+    turn.emplace_back(-std::atan2(ux * vy - uy * vx, ux * vx + uy * vy), k);
+  }
+  std::sort(turn.begin(), turn.end());
+  if (n < 4) throw std::invalid_argument(w.where + ": its border has fewer than four corners");
+  std::vector<std::size_t> picked;
+  for (std::size_t c = 0; c < 4; ++c) picked.push_back(turn[c].second);
+  std::sort(picked.begin(), picked.end());
+  const auto sw = box.corners()[0];
+  std::size_t first = 0;
+  for (std::size_t c = 1; c < picked.size(); ++c)
+    if (std::hypot(xy(picked[c])[0] - sw[0], xy(picked[c])[1] - sw[1]) <
+        std::hypot(xy(picked[first])[0] - sw[0], xy(picked[first])[1] - sw[1]))
+      first = c;
+  const std::size_t shift = picked[first];
+  std::rotate(border.begin(), border.begin() + static_cast<std::ptrdiff_t>(shift), border.end());
+  std::rotate(w.sewn.border_length.begin(), w.sewn.border_length.begin() + static_cast<std::ptrdiff_t>(shift),
+              w.sewn.border_length.end());
+  for (int c = 0; c < 4; ++c) w.corners[c] = (picked[(first + c) % 4] + n - shift) % n;
+}
+
+// Where the projection folds triangles (slivers beside a sewn lip), the free vertices within a few
+// rings of them are placed again by the mean-value embedding, everything else where it is: a
+// convex combination of neighbours inside a patch, one ring wider each time it still folds.
+void untangle(UnfoldedHorizon& h, std::size_t n, const std::vector<std::optional<Vec2>>& fixed) {
+  std::vector<std::vector<std::uint32_t>> next(n);
+  for (const auto& t : h.triangles)
+    for (int k = 0; k < 3; ++k) next[t[k]].push_back(t[(k + 1) % 3]), next[t[(k + 1) % 3]].push_back(t[k]);
+  for (int rings = 2; rings <= kUntangleRings; ++rings) {
+    const auto folded = folded_triangles(h);
+    if (folded.empty()) return;
+    std::vector<std::uint8_t> patch(n, 0);
+    for (const auto t : folded)
+      for (const auto v : h.triangles[t]) patch[v] = 1;
+    for (int r = 0; r < rings; ++r) {
+      std::vector<std::uint8_t> grown = patch;
+      for (std::size_t v = 0; v < n; ++v)
+        if (patch[v])
+          for (const auto u : next[v]) grown[u] = 1;
+      patch = std::move(grown);
+    }
+    std::vector<std::optional<Vec2>> held(n);
+    for (std::size_t v = 0; v < n; ++v)
+      if (!patch[v] || fixed[v]) held[v] = fixed[v] ? *fixed[v] : h.uv[v];
+    h.uv = mean_value_embedding(h, n, held);
+  }
+}
+
+void embed(Work& w, const std::vector<std::optional<Vec2>>& fixed, const std::string& advice, bool projection) {
   UnfoldedHorizon& h = w.sewn.horizon;
-  h.uv = mean_value_embedding(h, w.sewn.vertex_xyz.size(), fixed);
+  h.uv = projection ? projected_embedding(h, w.sewn.vertex_xyz.size(), fixed)
+                    : mean_value_embedding(h, w.sewn.vertex_xyz.size(), fixed);
+  if (projection) untangle(h, w.sewn.vertex_xyz.size(), fixed);
   if (const auto folded = folded_triangles(h); !folded.empty()) {
     std::string corners;
     for (const auto v : h.triangles[folded.front()]) {
@@ -190,9 +254,22 @@ void embed(Work& w, const std::vector<std::optional<Vec2>>& fixed, const std::st
 
 }  // namespace
 
+std::string counts(const UnfoldedModel& unfolded) {
+  std::size_t triangles = 0, paths = 0;
+  for (const auto& h : unfolded.horizons) {
+    triangles += h.triangles.size();
+    paths += h.fault_paths.size();
+  }
+  return std::to_string(triangles) + " triangles, " + std::to_string(paths) + " fault paths";
+}
+
 UnfoldedModel unfold_harmonic(const std::shared_ptr<const BasinModel>& model, const HarmonicSettings& settings,
                               const Progress& progress) {
   if (model->horizons.empty()) throw std::invalid_argument("the model has no horizon to unfold");
+  if (settings.projection && settings.shared_fault_paths)
+    throw std::invalid_argument(
+        "the projection keeps each horizon's own fault traces: shared fault paths need the "
+        "mean-value flattening (unfolders.harmonic)");
   Box box;
   for (const auto& s : model->horizons)
     for (const auto v : s.mesh.vertices()) {
@@ -213,13 +290,24 @@ UnfoldedModel unfold_harmonic(const std::shared_ptr<const BasinModel>& model, co
     Work& w = work[k];
     w.where = "horizon " + model->horizons[k].name;
     w.sewn = sew_horizon(model->horizons[k], w.where, fault_names);
-    find_corners(w, box);
+    if (settings.projection)
+      find_turning_corners(w, box);
+    else
+      find_corners(w, box);
     flip_held_triangles(w.sewn);
     std::vector<std::optional<Vec2>> fixed(w.sewn.vertex_xyz.size());
-    std::vector<std::pair<std::size_t, Vec2>> anchors;
-    for (int c = 0; c < 4; ++c) anchors.emplace_back(w.corners[c], corners[c]);
-    place_border(w, anchors, fixed);
-    embed(w, fixed, "");
+    if (settings.projection) {
+      for (const auto v : w.sewn.border) fixed[v] = Vec2{w.sewn.vertex_xyz[v][0], w.sewn.vertex_xyz[v][1]};
+      embed(w, fixed,
+            ": the projection is not one-to-one here (a horizon not single-valued in xy, or a fault gap wider than "
+            "the triangles around it can close); try unfolders.harmonic",
+            true);
+    } else {
+      std::vector<std::pair<std::size_t, Vec2>> anchors;
+      for (int c = 0; c < 4; ++c) anchors.emplace_back(w.corners[c], corners[c]);
+      place_border(w, anchors, fixed);
+      embed(w, fixed, "", false);
+    }
     if (progress) progress(static_cast<double>(k + 1) / steps);
   }
 
@@ -287,7 +375,8 @@ UnfoldedModel unfold_harmonic(const std::shared_ptr<const BasinModel>& model, co
       }
       std::sort(anchors.begin(), anchors.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
       place_border(w, anchors, fixed);
-      embed(w, fixed, ": with every fault on one shared path the unfolding is not one-to-one; try fault_paths: own");
+      embed(w, fixed, ": with every fault on one shared path the unfolding is not one-to-one; try fault_paths: own",
+            false);
       if (progress) progress(static_cast<double>(nh + k + 1) / steps);
     }
   }

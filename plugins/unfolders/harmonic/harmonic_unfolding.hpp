@@ -8,16 +8,23 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 namespace basinmesh::unfolding {
 
 struct HarmonicSettings {
   bool shared_fault_paths = false;
+  // unfolders.projection: each horizon's plan view, its fault gaps closed (projected_embedding.hpp),
+  // its border where it stands on the box, instead of the mean-value flattening.
+  bool projection = false;
 };
 
 using Progress = std::function<void(double)>;
 
 UnfoldedModel unfold_harmonic(const std::shared_ptr<const BasinModel>& model, const HarmonicSettings& settings,
                               const Progress& progress = {});
+
+// "T triangles, P fault paths" over every horizon, for the stages' logs.
+std::string counts(const UnfoldedModel& unfolded);
 
 }  // namespace basinmesh::unfolding
