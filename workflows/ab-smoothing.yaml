@@ -17,7 +17,8 @@ stages:
   align:    { type: aligners.relaxation,  in: { grids: map.grids } }
   smooth:   { type: smoothers.laplacian,  in: { grids: align.grids } }
   assemble: { type: assemblers.columns,   in: { grids: smooth.grids } }
-  quality:  { type: analyzers.quality,    in: { mesh: assemble.mesh, grids: smooth.grids } }
+  fill:     { type: fillers.tetgen,       in: { mesh: assemble.mesh } }
+  quality:  { type: analyzers.quality,    in: { mesh: fill.mesh, grids: smooth.grids } }
   write:    { type: writers.vtu,          in: { mesh: quality.mesh }, params: { path: "${cwd}/ab-smoothing/mesh.vtu" } }
   compare:  { type: analyzers.compare,    in: { reports: [quality.report] },
               params: { path: "${cwd}/ab-smoothing/report.html" } }

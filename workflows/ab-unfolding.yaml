@@ -20,8 +20,10 @@ stages:
   map_p:              { type: mappers.barycentric,    in: { grids: match_p.grids } }
   assemble_h:         { type: assemblers.columns,     in: { grids: map_h.grids } }
   assemble_p:         { type: assemblers.columns,     in: { grids: map_p.grids } }
-  harmonic_quality:   { type: analyzers.quality,      in: { mesh: assemble_h.mesh, grids: map_h.grids } }
-  projection_quality: { type: analyzers.quality,      in: { mesh: assemble_p.mesh, grids: map_p.grids } }
+  fill_h:             { type: fillers.tetgen,         in: { mesh: assemble_h.mesh } }
+  fill_p:             { type: fillers.tetgen,         in: { mesh: assemble_p.mesh } }
+  harmonic_quality:   { type: analyzers.quality,      in: { mesh: fill_h.mesh, grids: map_h.grids } }
+  projection_quality: { type: analyzers.quality,      in: { mesh: fill_p.mesh, grids: map_p.grids } }
   write_h:            { type: writers.vtu,            in: { mesh: harmonic_quality.mesh }, params: { path: "${cwd}/ab-unfolding/harmonic.vtu" } }
   write_p:            { type: writers.vtu,            in: { mesh: projection_quality.mesh }, params: { path: "${cwd}/ab-unfolding/projection.vtu" } }
   compare:            { type: analyzers.compare,      in: { reports: [harmonic_quality.report, projection_quality.report] },

@@ -13,5 +13,6 @@ stages:
   align:    { type: aligners.relaxation,  in: { grids: map.grids } }
   smooth:   { type: smoothers.laplacian,  in: { grids: align.grids }, params: { weights: uniform } }
   assemble: { type: assemblers.columns,   in: { grids: smooth.grids } }
-  quality:  { type: analyzers.quality,    in: { mesh: assemble.mesh, grids: smooth.grids } }
+  fill:     { type: fillers.tetgen,       in: { mesh: assemble.mesh } }
+  quality:  { type: analyzers.quality,    in: { mesh: fill.mesh, grids: smooth.grids } }
   write:    { type: writers.vtu,          in: { mesh: quality.mesh }, params: { path: mesh.vtu } }

@@ -14,5 +14,6 @@ stages:
   map:           { type: mappers.barycentric,  in: { grids: match.grids } }
   orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }
   assemble:      { type: assemblers.columns,   in: { grids: orthogonalize.grids } }
-  quality:       { type: analyzers.quality,    in: { mesh: assemble.mesh, grids: orthogonalize.grids } }
+  fill:          { type: fillers.tetgen,       in: { mesh: assemble.mesh } }
+  quality:       { type: analyzers.quality,    in: { mesh: fill.mesh, grids: orthogonalize.grids } }
   write:         { type: writers.vtu,          in: { mesh: quality.mesh }, params: { path: mesh.vtu } }

@@ -1,7 +1,8 @@
 # The constrained-grid mesher (seed 000, Ran et al. 2012), behind `basinmesh mesh IN OUT`:
 # horizons unfolded with their faults sewn, one Coons grid per horizon with the same ni x nj,
-# grid nodes matched onto the fault paths, mapped back to 3D, stacked into hexahedra; the mesh's
-# quality measured (a scaled_jacobian cell array in the VTU).
+# grid nodes matched onto the fault paths, mapped back to 3D, stacked into hexahedra, what they
+# cannot fill (the fault bands, with placement per_horizon) filled by TetGen; the mesh's quality
+# measured (a scaled_jacobian cell array in the VTU).
 #   basinmesh mesh ../shared/data/ringmesh/modelA2.ml out/modelA2.vtu --set grid.cells=[200,150]
 basinmesh: 1
 name: cgm
@@ -12,5 +13,6 @@ stages:
   match:    { type: matchers.nearest,     in: { grids: grid.grids } }
   map:      { type: mappers.barycentric,  in: { grids: match.grids } }
   assemble: { type: assemblers.columns,   in: { grids: map.grids } }
-  quality:  { type: analyzers.quality,    in: { mesh: assemble.mesh, grids: map.grids } }
+  fill:     { type: fillers.tetgen,       in: { mesh: assemble.mesh } }
+  quality:  { type: analyzers.quality,    in: { mesh: fill.mesh, grids: map.grids } }
   write:    { type: writers.vtu,          in: { mesh: quality.mesh }, params: { path: mesh.vtu } }

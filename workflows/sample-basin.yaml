@@ -22,6 +22,7 @@ stages:
   match:    { type: matchers.nearest,    in: { grids: grid.grids } }
   map:      { type: mappers.barycentric, in: { grids: match.grids } }
   assemble: { type: assemblers.columns,  in: { grids: map.grids } }
-  quality:  { type: analyzers.quality,   in: { mesh: assemble.mesh, grids: map.grids } }
+  fill:     { type: fillers.tetgen,      in: { mesh: assemble.mesh } }
+  quality:  { type: analyzers.quality,   in: { mesh: fill.mesh, grids: map.grids } }
   report:   { type: writers.quality,     in: { report: quality.report }, params: { path: sample-basin.quality.json } }
   write:    { type: writers.vtu,         in: { mesh: quality.mesh },   params: { path: sample-basin.vtu } }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 namespace basinmesh {
 namespace {
@@ -140,6 +142,33 @@ const std::vector<std::vector<int>>& cell_faces(CellType type) {
       break;
   }
   return tetra;
+}
+
+CellsChecked check_cells(const VolumeMesh& mesh, std::size_t first) {
+  CellsChecked out;
+  std::vector<Vec3> corners(8);
+  for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
+    const auto type = static_cast<CellType>(mesh.cell_types[c]);
+    const auto begin = mesh.offsets[c];
+    const int count = node_count(type);
+    for (int q = 0; q < count; ++q) {
+      const auto o = static_cast<std::size_t>(mesh.connectivity[static_cast<std::size_t>(begin + q)]) * 3;
+      corners[static_cast<std::size_t>(q)] = {mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
+    }
+    const std::span<const Vec3> view(corners.data(), static_cast<std::size_t>(count));
+    out.volume += cell_volume(type, view);
+    if (c < first) continue;
+    const double sj = scaled_jacobian(type, view);
+    if (!(sj > 0)) {
+      char at[96];
+      std::snprintf(at, sizeof at, "(%.6g, %.6g, %.6g)", corners[0][0], corners[0][1], corners[0][2]);
+      throw std::invalid_argument("layer " + std::to_string(static_cast<int>(mesh.cell_data[0].values[c]) + 1) +
+                                  ": a " + std::string(to_string(type)) + " would be inverted (scaled Jacobian " +
+                                  std::to_string(sj) + ") at " + at + "; nothing was written");
+    }
+    out.min_scaled_jacobian = std::min(out.min_scaled_jacobian, sj);
+  }
+  return out;
 }
 
 }  // namespace basinmesh

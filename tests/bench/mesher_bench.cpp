@@ -4,6 +4,7 @@
 // BM_Mesh/per_horizon is the paper's placement: the columns stay vertical and TetGen fills the
 // fault bands (a separate process: its time is inside the assemble stage's).
 #include "barycentric_map.hpp"
+#include "cavity_fill.hpp"
 #include "column_assembly.hpp"
 #include "coons_grid.hpp"
 #include "harmonic_unfolding.hpp"
@@ -41,9 +42,13 @@ void mesh(benchmark::State& state, bool shared) {
     mapping::MapReport mapped;
     const GridStack in_3d = mapping::map_to_3d(on_faults, {}, mapped);
     assembly::AssemblyReport assembled;
-    const VolumeMesh mesh = assembly::assemble_columns(in_3d, {}, assembled);
+    const UnfilledMesh unfilled = assembly::assemble_columns(in_3d, {}, assembled);
+    filling::CavityFillReport filled;  // as fillers.tetgen: without cavities the mesh passes through
+    const auto mesh = unfilled.facets.empty()
+                          ? unfilled.mesh
+                          : std::make_shared<const VolumeMesh>(filling::fill_cavities(unfilled, {}, filled));
     hexahedra = assembled.hexahedra;
-    total = mesh.cell_count();
+    total = mesh->cell_count();
     benchmark::DoNotOptimize(total);
   }
   state.counters["cells"] = static_cast<double>(total);

@@ -13,7 +13,7 @@ basinmesh_add_python_test(cgm_bands_optimizer mesher/cgm_test.py -k bands_orthog
 # its kernel), what the bands' pyramids must not cross, cells that overlap, and the box sides'
 # polygons cut into triangles.
 basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp cell_overlap_test.cpp planar_polygon_test.cpp
-                    triangle_obstacles_test.cpp LIBRARIES basinmesh_assembly_core)
+                    triangle_obstacles_test.cpp LIBRARIES basinmesh_assembly_core basinmesh_fill_core)
 # Faults that meet: a horizon built by hand and modelA5's, where f3 ends on f1, sewn and flattened
 # one-to-one, and f3's grid chains ending on f1's.
 basinmesh_add_gtest(fault_junction SOURCES horizon_sewing_test.cpp fault_junction_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 #include <refusal.hpp>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 namespace {
 
 // Two tetrahedra on the triangle (0, 1, 2) at z = 0: apexes 3 (above) and 4 (above or below).
@@ -32,4 +32,4 @@ TEST(CellOverlap, CellsOnOneSideOfTheirFaceAreRefused) {
 }
 
 }  // namespace
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

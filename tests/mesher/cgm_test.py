@@ -26,7 +26,8 @@ CHAIN = """
   match:    {{ type: matchers.nearest,    in: {{ grids: grid.grids }} }}
   map:      {{ type: mappers.barycentric, in: {{ grids: match.grids }} }}
   assemble: {{ type: assemblers.columns,  in: {{ grids: map.grids }} }}
-  write:    {{ type: writers.vtu,         in: {{ mesh: assemble.mesh }}, params: {{ path: {out} }} }}
+  fill:     {{ type: fillers.tetgen,      in: {{ mesh: assemble.mesh }} }}
+  write:    {{ type: writers.vtu,         in: {{ mesh: fill.mesh }}, params: {{ path: {out} }} }}
 """
 
 
@@ -214,9 +215,9 @@ class Mesher(unittest.TestCase):
 
         out, report = self.tmp / "box.vtu", self.tmp / "box.json"
         text = synthetic(out, [], (200, 300), fold=0, cells=(20, 12))
-        text = text.replace("in: {{ mesh: assemble.mesh }}".replace("{{", "{").replace("}}", "}"),
+        text = text.replace("in: {{ mesh: fill.mesh }}".replace("{{", "{").replace("}}", "}"),
                             "in: { mesh: quality.mesh }")
-        text += ("  quality: { type: analyzers.quality, in: { mesh: assemble.mesh, grids: map.grids } }\n"
+        text += ("  quality: { type: analyzers.quality, in: { mesh: fill.mesh, grids: map.grids } }\n"
                  f"  report: {{ type: writers.quality, in: {{ report: quality.report }}, params: {{ path: {report} }} }}\n")
         r = self.run_text(text)
         self.assertEqual(r.returncode, 0, r.stderr)
@@ -249,7 +250,7 @@ class Mesher(unittest.TestCase):
         import numpy as np
 
         wf = (SOURCE / "workflows" / "cgm.yaml").read_text()
-        wf = wf.replace("in: { grids: map.grids } }\n  quality", "in: { grids: smooth.grids } }\n  quality")
+        wf = wf.replace("in: { grids: map.grids } }\n  fill", "in: { grids: smooth.grids } }\n  fill")
         wf = wf.replace("grids: map.grids } }\n  write", "grids: smooth.grids } }\n  write")
         wf += "  smooth: { type: smoothers.laplacian, in: { grids: map.grids } }\n"
         self.assertIn("assemblers.columns,   in: { grids: smooth.grids }", wf)
@@ -375,7 +376,7 @@ class FaultBands(unittest.TestCase):
         out = self.tmp / "mesh.vtu"
         r = self.run_in_bands(out, faults)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("in fault bands", r.stderr)
+        self.assertIn("tetrahedra in the cavities", r.stderr)
         return out, self.check(out, volume, rtol)
 
     def test_bands_dipping_fault_vertical_columns_exact_volume(self):
@@ -557,7 +558,7 @@ class FaultBands(unittest.TestCase):
         fault facets, which -Y keeps, so the mesh is as conforming, exact and labelled as in one go."""
         faults = [(5000, 3000, 0, 60, 120)]
         out = self.tmp / "mesh.vtu"
-        r = self.run_in_bands(out, faults, "--set", f"assemble.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}")
+        r = self.run_in_bands(out, faults, "--set", f"fill.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("1 parts TetGen failed on filled again layer by layer", r.stderr)
         report = self.check(out, synthetic_volume(faults, (250, 300, 200, 350)), 1e-9)
@@ -567,7 +568,7 @@ class FaultBands(unittest.TestCase):
     def test_bands_fail_clearly_when_a_layer_fails_too(self):
         out = self.tmp / "mesh.vtu"
         r = self.run_in_bands(out, [(5000, 3000, 0, 60, 120)], "--set",
-                              f"assemble.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}",
+                              f"fill.tetgen={SOURCE / 'tests/mesher/failing_tetgen.sh'}",
                               env=dict(os.environ, BASINMESH_TEST_TETGEN_FAILS="always"))
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("tetgen failed on the fault bands: tetgen: tetgen.cxx:19394: int "

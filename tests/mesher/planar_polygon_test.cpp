@@ -8,7 +8,7 @@
 #include <cmath>
 #include <set>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 namespace {
 
 // A polygon in the vertical plane y = 5817 (modelA5's north side), given by its (x, z) corners.
@@ -76,4 +76,4 @@ TEST(PlanarPolygon, APolygonWithNoEarIsRefused) {
 }
 
 }  // namespace
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

@@ -1,12 +1,10 @@
 #include "column_assembly.hpp"
 
-#include "cell_overlap.hpp"
 #include "column_points.hpp"
 #include "fault_bands.hpp"
 #include "fault_conformity.hpp"
 #include "fault_surface.hpp"
 #include "lip_welding.hpp"
-#include "tetgen_fill.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
 
@@ -49,85 +47,9 @@ void check_walls_agree(const GridStack& grids) {
     }
 }
 
-// The bands' tetrahedra, each region labelled (layer, block) by the horizon face above it, and
-// the tagged faces the bands own. Returns how many tetrahedra; orphans: how many had no region;
-// fill_report: how TetGen's failures on parts were got round.
-std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings, VolumeMesh& mesh, std::size_t& orphans,
-                       FillReport& fill_report) {
-  const FillResult fill = fill_with_tetgen(mesh, surface.facets, settings, fill_report);
-  mesh.points.insert(mesh.points.end(), fill.new_points.begin(), fill.new_points.end());
-  auto point = [&](std::int64_t id) {
-    const auto o = static_cast<std::size_t>(id) * 3;
-    return Vec3{mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
-  };
-  using Key = std::array<std::int64_t, 3>;
-  auto key = [](Key k) {
-    std::sort(k.begin(), k.end());
-    return k;
-  };
-  // TetGen's triangles on horizon facets with a band below (it may split facets inside the domain).
-  std::map<Key, std::size_t> labelling;
-  for (std::size_t f = 0; f < fill.facet.size(); ++f)
-    if (surface.facets[static_cast<std::size_t>(fill.facet[f])].horizon >= 0)
-      labelling.emplace(key({fill.faces[3 * f], fill.faces[3 * f + 1], fill.faces[3 * f + 2]}),
-                        static_cast<std::size_t>(fill.facet[f]));
-  const std::size_t tets = fill.tetra.size() / 4;
-  std::map<std::int32_t, std::pair<std::int32_t, std::int32_t>> label;  // region -> (layer, block)
-  constexpr std::array<std::array<int, 4>, 4> kFaces{{{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}}};
-  for (std::size_t t = 0; t < tets; ++t)
-    for (const auto& [a, b, c, opposite] : kFaces) {
-      const auto* v = &fill.tetra[4 * t];
-      const auto it = labelling.find(key({v[a], v[b], v[c]}));
-      if (it == labelling.end()) continue;
-      const BandFacet& facet = surface.facets[it->second];
-      // Below the facet (its triangle counter-clockwise seen from above)?
-      const Vec3 p0 = point(facet.polygon[0]), p1 = point(facet.polygon[1]), p2 = point(facet.polygon[2]);
-      const Vec3 x = point(v[opposite]);
-      const Vec3 e1{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, e2{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-      const Vec3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-      if ((x[0] - p0[0]) * n[0] + (x[1] - p0[1]) * n[1] + (x[2] - p0[2]) * n[2] >= 0) continue;
-      const std::pair here{facet.horizon, facet.block};
-      const auto [at, fresh] = label.emplace(fill.region[t], here);
-      if (!fresh && at->second.first != here.first)
-        throw std::invalid_argument("the fault bands' fill joins layers " + std::to_string(at->second.first + 1) +
-                                    " and " + std::to_string(here.first + 1) +
-                                    " in one region: a fault or horizon facet leaks; nothing was written");
-    }
-  // Slivers TetGen leaves in no region of their own (region 0, or a pocket under no horizon)
-  // take the label of a neighbour across a face that is on no facet.
-  std::vector<std::pair<std::int32_t, std::int32_t>> of(tets, {-1, -1});
-  for (std::size_t t = 0; t < tets; ++t)
-    if (const auto it = label.find(fill.region[t]); it != label.end() && fill.region[t] != 0) of[t] = it->second;
-  orphans = 0;
-  for (std::size_t t = 0; t < tets; ++t) orphans += of[t].first < 0 ? 1 : 0;
-  if (orphans > 0) {
-    std::set<Key> on_facet;
-    for (std::size_t f = 0; f < fill.facet.size(); ++f)
-      on_facet.insert(key({fill.faces[3 * f], fill.faces[3 * f + 1], fill.faces[3 * f + 2]}));
-    std::map<Key, std::vector<std::size_t>> by_face;
-    for (std::size_t t = 0; t < tets; ++t)
-      for (const auto& [a, b, c, opposite] : kFaces) {
-        const auto* v = &fill.tetra[4 * t];
-        by_face[key({v[a], v[b], v[c]})].push_back(t);
-      }
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t t = 0; t < tets; ++t) {
-        const auto* v = &fill.tetra[4 * t];
-        for (const auto& [a, b, c, opposite] : kFaces) {
-          if (of[t].first >= 0) break;
-          const Key k = key({v[a], v[b], v[c]});
-          if (on_facet.count(k) != 0) continue;
-          for (const std::size_t u : by_face[k])
-            if (u != t && of[u].first >= 0) {
-              of[t] = of[u];
-              changed = true;
-              break;
-            }
-        }
-      }
-    }
-  }
+// The bands' pyramids (on the faces the column cells share with the bands) and the tagged quad
+// faces the bands own; their tetrahedra are the filler's.
+void add_band_pyramids(const BandSurface& surface, VolumeMesh& mesh) {
   auto& layer = mesh.cell_data[0].values;
   auto& block = mesh.cell_data[1].values;
   for (const BandPyramid& p : surface.pyramids) {
@@ -135,31 +57,20 @@ std::size_t fill_bands(const BandSurface& surface, const FillSettings& settings,
     layer.push_back(p.layer);
     block.push_back(p.block);
   }
-  auto add_face = [&](const std::int64_t* first, const std::int64_t* last, std::int32_t tag) {
-    mesh.face_connectivity.insert(mesh.face_connectivity.end(), first, last);
+  for (const auto& [q, tag] : surface.quad_faces) {
+    mesh.face_connectivity.insert(mesh.face_connectivity.end(), q.begin(), q.end());
     mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
     mesh.face_tag.push_back(tag);
-  };
-  for (const auto& [q, tag] : surface.quad_faces) add_face(q.data(), q.data() + 4, tag);
-  for (std::size_t t = 0; t < tets; ++t) {
-    if (of[t].first < 0)
-      throw std::invalid_argument("a region of the fault bands' fill lies under no horizon; nothing was written");
-    const auto* v = &fill.tetra[4 * t];
-    mesh.add_cell(CellType::tetra, {v[0], v[1], v[2], v[3]});
-    layer.push_back(of[t].first);
-    block.push_back(of[t].second);
   }
-  for (std::size_t f = 0; f < fill.facet.size(); ++f) {
-    const BandFacet& facet = surface.facets[static_cast<std::size_t>(fill.facet[f])];
-    if (facet.emit && facet.tag >= 0) add_face(&fill.faces[3 * f], &fill.faces[3 * f] + 3, facet.tag);
-  }
-  return tets;
 }
 
-// Welding leaves points no cell uses: renumber the rest, keeping their order.
-void remove_unused_points(VolumeMesh& mesh) {
+// Welding leaves points no cell (nor facet left to the filler) uses: renumber the rest, keeping
+// their order.
+void remove_unused_points(VolumeMesh& mesh, std::vector<CavityFacet>& facets) {
   std::vector<std::int64_t> id(mesh.point_count(), -1);
   for (const auto v : mesh.connectivity) id[static_cast<std::size_t>(v)] = 0;
+  for (const auto& f : facets)
+    for (const auto v : f.polygon) id[static_cast<std::size_t>(v)] = 0;
   std::int64_t next = 0;
   std::vector<double> points;
   points.reserve(mesh.points.size());
@@ -173,11 +84,13 @@ void remove_unused_points(VolumeMesh& mesh) {
   mesh.points = std::move(points);
   for (auto& v : mesh.connectivity) v = id[static_cast<std::size_t>(v)];
   for (auto& v : mesh.face_connectivity) v = id[static_cast<std::size_t>(v)];
+  for (auto& f : facets)
+    for (auto& v : f.polygon) v = id[static_cast<std::size_t>(v)];
 }
 
 }  // namespace
 
-VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report) {
+UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report) {
   if (grids.horizons.size() < 2) throw std::invalid_argument("assemblers.columns needs at least two horizons");
   for (const auto& g : grids.horizons)
     if (g.xyz.size() != grids.nodes_per_horizon())
@@ -294,45 +207,28 @@ VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& sett
   const WeldReport weld = weld_crossing_lips(cells, pillars, settings.weld_tolerance * layer, mesh);
   report.welded = weld.pairs;
   report.largest_weld = weld.largest_move;
-  const BandSurface surface = banded ? band_surface(grids, index, faults, bands, halved, mesh) : BandSurface{};
+  BandSurface surface = banded ? band_surface(grids, index, faults, bands, halved, mesh) : BandSurface{};
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
-  if (banded) {
-    FillReport fill;
-    report.band_tetrahedra = fill_bands(surface, settings.fill, mesh, report.band_orphans, fill);
-    report.band_parts_by_layer = fill.parts_by_layer;
-    report.band_parts_tightened = fill.parts_tightened;
-    report.band_parts_as_polygons = fill.parts_as_polygons;
-  }
-  remove_unused_points(mesh);
+  if (banded) add_band_pyramids(surface, mesh);
+  remove_unused_points(mesh, surface.facets);
   report.hexahedra = conformity.hexahedra;
   report.wedges = conformity.wedges;
   report.pyramids = conformity.pyramids + surface.pyramids.size();
-  report.tetrahedra = conformity.tetrahedra + report.band_tetrahedra;
+  report.tetrahedra = conformity.tetrahedra;
   report.split_cells = conformity.split_cells;
   report.fault_faces = conformity.fault_faces + surface.fault_triangles;
   report.lip_crossings = faults.crossings;
-
-  if (banded) check_cells_do_not_overlap(mesh);  // where TetGen's fill meets the bands' pyramids
-  // Every cell checked, and its volume summed.
-  std::vector<Vec3> corners(8);
-  for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
-    const auto type = static_cast<CellType>(mesh.cell_types[c]);
-    const auto begin = mesh.offsets[c];
-    const int count = node_count(type);
-    for (int q = 0; q < count; ++q) {
-      const auto o = static_cast<std::size_t>(mesh.connectivity[static_cast<std::size_t>(begin + q)]) * 3;
-      corners[static_cast<std::size_t>(q)] = {mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
-    }
-    const std::span<const Vec3> view(corners.data(), static_cast<std::size_t>(count));
-    const double sj = scaled_jacobian(type, view);
-    if (!(sj > 0))
-      throw std::invalid_argument("layer " + std::to_string(static_cast<int>(mesh.cell_data[0].values[c]) + 1) +
-                                  ": a " + std::string(to_string(type)) + " would be inverted (scaled Jacobian " +
-                                  std::to_string(sj) + ") at " + at(corners[0]) + "; nothing was written");
-    report.min_scaled_jacobian = std::min(report.min_scaled_jacobian, sj);
-    report.volume += cell_volume(type, view);
-  }
-  return mesh;
+  report.cavity_facets = surface.facets.size();
+  // Every cell checked, and its volume summed (the cavities' are the filler's).
+  const CellsChecked checked = check_cells(mesh);
+  report.min_scaled_jacobian = checked.min_scaled_jacobian;
+  report.volume = checked.volume;
+  UnfilledMesh out;
+  out.mesh = std::make_shared<const VolumeMesh>(std::move(mesh));
+  out.facets = std::move(surface.facets);
+  out.fault_triangles = surface.fault_triangles;
+  out.lip_crossings = faults.crossings;
+  return out;
 }
 
 }  // namespace basinmesh::assembly

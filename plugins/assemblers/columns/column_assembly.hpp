@@ -7,37 +7,30 @@
 // mesh is conforming across faults. Where the walls move between horizons the
 // columns a fault crosses are filled by TetGen instead (fault_bands.hpp).
 #include <basinmesh/data/grid_stack.hpp>
-#include <basinmesh/data/volume_mesh.hpp>
-
-#include "tetgen_fill.hpp"
+#include <basinmesh/data/unfilled_mesh.hpp>
 
 namespace basinmesh::assembly {
 
 struct AssemblySettings {
   double weld_tolerance = 0.05;  // crossing lips welded within this fraction of the mean layer thickness
-  FillSettings fill;             // TetGen, for the fault bands
 };
 
 struct AssemblyReport {
   std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
-  std::size_t split_cells = 0;             // column cells cut into pyramids and tets to meet the other side of a fault
-  std::size_t band_tetrahedra = 0;         // filled in by TetGen where fault walls move between horizons
-  std::size_t band_orphans = 0;            // of which slivers in no region, labelled by a neighbour
-  std::size_t band_parts_by_layer = 0;     // parts of the bands TetGen failed on, filled layer by layer
-  std::size_t band_parts_tightened = 0;    // parts filled whole with a tighter coplanarity tolerance
-  std::size_t band_parts_as_polygons = 0;  // parts filled whole from the box sides' polygons as TetGen cuts them
-  std::size_t lip_crossings = 0;           // where a lip crosses one of the fault's other side in the bands
-  std::size_t welded = 0;                  // lip copies welded where a fault's throw changes sign (near its tip)
-  double largest_weld = 0;                 // the largest move that welding made
+  std::size_t split_cells = 0;    // column cells cut into pyramids and tets to meet the other side of a fault
+  std::size_t cavity_facets = 0;  // around the fault bands, left to a filler (fillers.tetgen)
+  std::size_t lip_crossings = 0;  // where a lip crosses one of the fault's other side in the bands
+  std::size_t welded = 0;         // lip copies welded where a fault's throw changes sign (near its tip)
+  double largest_weld = 0;        // the largest move that welding made
   double min_scaled_jacobian = 1;
   double volume = 0;
   std::size_t fault_faces = 0;  // cell faces on fault walls
 };
 
-// Walls that differ between horizons are meshed in fault bands (fault_bands.hpp).
-// Throws std::invalid_argument, writing nothing, when two faults share a grid
-// edge, when a layer pinches out, when a cell would be inverted, or when the
-// bands cannot be built (std::runtime_error when TetGen fails).
-VolumeMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report);
+// Walls that differ between horizons are meshed in fault bands (fault_bands.hpp): their cells
+// around, their pyramids, and the facets of the cavities inside them, left to a filler.
+// Throws std::invalid_argument, writing nothing, when two faults share a grid edge, when a layer
+// pinches out, when a cell would be inverted, or when the bands cannot be built.
+UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& settings, AssemblyReport& report);
 
 }  // namespace basinmesh::assembly

@@ -25,64 +25,38 @@ class ColumnAssembler final : public Stage {
             "writing nothing, two faults on one grid edge, a layer without thickness, or "
             "an inverted cell. Where the fault walls move between horizons (matchers.nearest placement: "
             "per_horizon) the columns stay vertical and a fault crosses columns inside a layer: those columns, "
-            "and the ones touching a lip, form the layer's fault band, filled with tetrahedra by TetGen (run as "
-            "a separate process, -pYA; a part it fails on again with tighter coplanarity tolerances, then layer by "
-            "layer) inside the horizon faces, a pyramid on every face a neighbouring cell "
-            "shares with the band (the cell stays a hexahedron; where the pyramid would be poor or cross the fault "
-            "or another pyramid the cell is cut from its centre instead), the box sides and the fault rebuilt from "
-            "every lip of "
-            "every horizon, so both sides meet the same fault triangles. Faults there must cross every horizon "
-            "from border to border.")
+            "and the ones touching a lip, form the layer's fault band, left out: a pyramid on every face a "
+            "neighbouring cell shares with the band (the cell stays a hexahedron; where the pyramid would be "
+            "poor or cross the fault or another pyramid the cell is cut from its centre instead), and the band's "
+            "cavity bounded by the horizon faces, those pyramids' triangles, the box sides and the fault rebuilt "
+            "from every lip of every horizon, so both sides meet the same fault triangles. The cavities go out "
+            "with the mesh for a filler (fillers.tetgen) to fill with tetrahedra; without bands there are none.")
         .input<GridStack>("grids", "grids mapped to 3D")
-        .output<VolumeMesh>("mesh", "the hex-dominant volume mesh")
+        .output<UnfilledMesh>("mesh", "the hex-dominant volume mesh, its fault bands' cavities left to a filler")
         .param<double>("weld_tolerance", 0.05,
                        "lips that cross on a fault between two grid nodes (a throw changing sign near a tip, or "
                        "equal to a layer's thickness) are welded at their midpoint when this close, as a fraction "
                        "of the mean layer thickness; farther apart the stage refuses")
-        .range(0, 0.5)
-        .param<double>("fill_quality", 0,
-                       "where fault walls move between horizons (matchers.nearest placement: per_horizon) the "
-                       "fault bands are filled by TetGen: its -q bound on the tetrahedra's radius-edge ratio "
-                       "(0: none; the worst tetrahedra sit on the given surface, which -q cannot change, so 2 costs "
-                       "6x the time on modelA2 for little gain)")
-        .range(0, 10)
-        .param<double>("fill_time_limit", 600, "seconds TetGen may take before the stage gives up")
-        .range(1, 86400)
-        .unit("s")
-        .param<std::string>("tetgen", "tetgen", "the TetGen executable (searched on PATH)");
+        .range(0, 0.5);
   }
 
   void run(RunContext& ctx) override {
     AssemblySettings settings;
     settings.weld_tolerance = ctx.params().real("weld_tolerance");
-    settings.fill.radius_edge = ctx.params().real("fill_quality");
-    settings.fill.time_limit = ctx.params().real("fill_time_limit");
-    settings.fill.tetgen = ctx.params().string("tetgen");
     AssemblyReport report;
     auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), settings, report);
-    const double cells = static_cast<double>(mesh.cell_count());
+    const double cells = static_cast<double>(mesh.mesh->cell_count());
     ctx.info(
         std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
         std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +
-        std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) + " % hexahedra; " +
-        std::to_string(report.split_cells) + " column cells cut to meet the other side of a fault" +
-        (report.band_tetrahedra > 0
-             ? "; " + std::to_string(report.band_tetrahedra) + " tetrahedra in fault bands, " +
-                   std::to_string(report.band_orphans) + " of them slivers labelled by a neighbour" +
+        std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) +
+        " % of them hexahedra; " + std::to_string(report.split_cells) +
+        " column cells cut to meet the other side of a fault" +
+        (report.cavity_facets > 0
+             ? "; fault bands left to the filler: " + std::to_string(report.cavity_facets) + " facets" +
                    (report.lip_crossings > 0 ? ", " + std::to_string(report.lip_crossings) +
                                                    " points where a fault's lips cross, both horizons meeting there"
-                                             : std::string()) +
-                   (report.band_parts_as_polygons > 0
-                        ? ", " + std::to_string(report.band_parts_as_polygons) +
-                              " parts TetGen failed on filled again from the box sides' polygons"
-                        : std::string()) +
-                   (report.band_parts_tightened > 0
-                        ? ", " + std::to_string(report.band_parts_tightened) +
-                              " parts TetGen failed on filled again with a tighter coplanarity tolerance"
-                        : std::string()) +
-                   (report.band_parts_by_layer > 0 ? ", " + std::to_string(report.band_parts_by_layer) +
-                                                         " parts TetGen failed on filled again layer by layer"
-                                                   : std::string())
+                                             : std::string())
              : std::string()) +
         "), volume " + std::to_string(report.volume) + ", min scaled Jacobian " +
         std::to_string(report.min_scaled_jacobian) + ", " + std::to_string(report.fault_faces) + " fault faces");

@@ -3,12 +3,14 @@
 // paper's). Between two horizons such a fault crosses columns, which hexahedra cannot follow: the
 // quads it crosses in a layer, and those touching its lips on either horizon, are that layer's
 // fault band. The bands are left out of the column cells and filled with tetrahedra
-// (tetgen_fill.hpp) inside a closed surface made of the horizon faces over the bands, pyramids on
+// (fillers.tetgen) inside a closed surface made of the horizon faces over the bands, pyramids on
 // the faces of the column cells around them, the box sides, and the fault itself, rebuilt from its lips: every
 // lip of every horizon, both sides, sorted down the fault and zipped pairwise into triangles, so
 // that both sides and every layer meet the same fault triangles.
 #include "column_points.hpp"
 #include "fault_conformity.hpp"
+
+#include <basinmesh/data/unfilled_mesh.hpp>
 
 #include <set>
 
@@ -40,18 +42,8 @@ struct FaultSurface;  // fault_surface.hpp
 FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const FaultSurface& faults,
                             const VolumeMesh& mesh);
 
-// A facet of the surface around the bands: a polygon of point ids.
-struct BandFacet {
-  std::vector<std::int64_t> polygon;
-  std::int32_t tag = -1;      // its face tag (horizon, fault, box side); -1 on a face shared with a column cell
-  bool emit = false;          // whether the bands write its tagged face (else the column cell above does)
-  std::int32_t horizon = -1;  // a horizon facet with a band below it: that layer (= horizon index), and
-  std::int32_t block = -1;    // the fault block of the horizon patch there
-  // The layers whose bands it bounds: one, or two for a horizon facet between two bands and a
-  // fault facet with a different layer on each side (-1: none). Each layer's bands alone are a
-  // closed surface of the facets that name it, which the fill falls back to (tetgen_fill.hpp).
-  std::array<std::int32_t, 2> layers{-1, -1};
-};
+// A facet of the surface around the bands (the cavities left to the filler).
+using BandFacet = CavityFacet;
 
 // A pyramid on a column cell's quad face, its apex inside the band: the cell stays a
 // hexahedron (or wedge) and the band's tetrahedra meet the pyramid's four triangles.

@@ -13,8 +13,10 @@ stages:
   smooth_cotangent:   { type: smoothers.laplacian, in: { grids: align.grids }, params: { weights: cotangent } }
   assemble_uniform:   { type: assemblers.columns,  in: { grids: smooth_uniform.grids } }
   assemble_cotangent: { type: assemblers.columns,  in: { grids: smooth_cotangent.grids } }
-  quality_uniform:    { type: analyzers.quality,   in: { mesh: assemble_uniform.mesh, grids: smooth_uniform.grids } }
-  quality_cotangent:  { type: analyzers.quality,   in: { mesh: assemble_cotangent.mesh, grids: smooth_cotangent.grids } }
+  fill_uniform:       { type: fillers.tetgen,      in: { mesh: assemble_uniform.mesh } }
+  fill_cotangent:     { type: fillers.tetgen,      in: { mesh: assemble_cotangent.mesh } }
+  quality_uniform:    { type: analyzers.quality,   in: { mesh: fill_uniform.mesh, grids: smooth_uniform.grids } }
+  quality_cotangent:  { type: analyzers.quality,   in: { mesh: fill_cotangent.mesh, grids: smooth_cotangent.grids } }
   compare:
     type: analyzers.compare
     in: { reports: [quality_uniform.report, quality_cotangent.report] }

@@ -27,6 +27,15 @@ BASINMESH_API double cell_volume(CellType type, std::span<const Vec3> corners);
 // 1 - |theta - 90deg| / 90deg, theta the 3D angle at the corner; 1 for a rectangle.
 BASINMESH_API double quad_orthogonality(const std::array<Vec3, 4>& corners);
 
+// Every cell's volume summed, and the cells from `first` on checked: a positive scaled Jacobian,
+// else std::invalid_argument "layer L: a T would be inverted (scaled Jacobian s) at (x, y, z);
+// nothing was written", L from the mesh's first cell array (the layer).
+struct CellsChecked {
+  double min_scaled_jacobian = 1;  // of the cells checked
+  double volume = 0;               // of every cell
+};
+BASINMESH_API CellsChecked check_cells(const VolumeMesh& mesh, std::size_t first = 0);
+
 // The faces of a cell type as corner indices in VTK order, each counter-clockwise seen from
 // outside the cell.
 BASINMESH_API const std::vector<std::vector<int>>& cell_faces(CellType type);

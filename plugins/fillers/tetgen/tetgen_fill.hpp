@@ -3,11 +3,11 @@
 // temporary folder, `tetgen -pYA` runs as a separate process (TetGen is AGPL and never linked)
 // with a time limit, and its .node/.ele/.face come back. -Y keeps every facet as given (the
 // neighbours' faces stay conforming), -A numbers the regions the facets enclose.
-#include "fault_bands.hpp"
+#include <basinmesh/data/unfilled_mesh.hpp>
 
 #include <string>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 
 struct FillSettings {
   std::string tetgen = "tetgen";  // the executable (PATH is searched)
@@ -35,7 +35,7 @@ struct FillReport {
 // tolerances (-T1e-12, then -T1e-16), then layer by layer. Throws std::runtime_error when TetGen is
 // missing, fails (its last message is quoted) or runs out of time; std::invalid_argument when its output does not keep
 // the given points.
-FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings,
-                            FillReport& report);
+FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFacet>& facets,
+                            const FillSettings& settings, FillReport& report);
 
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

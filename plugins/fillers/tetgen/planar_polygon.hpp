@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 
 // Ear clipping in the polygon's plane, the ear with the largest smallest angle first; collinear
 // border points stay corners of the triangles. The triangles keep the polygon's orientation.
@@ -17,4 +17,4 @@ namespace basinmesh::assembly {
 std::vector<std::array<std::int64_t, 3>> triangulate_planar(const std::vector<std::int64_t>& polygon,
                                                             const VolumeMesh& mesh);
 
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

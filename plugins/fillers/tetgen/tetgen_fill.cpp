@@ -28,7 +28,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 namespace {
 
 namespace fs = std::filesystem;
@@ -99,7 +99,7 @@ void run(const std::string& program, const std::vector<std::string>& args, const
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
       throw std::runtime_error("tetgen did not finish within " + std::to_string(static_cast<int>(limit)) +
-                               " s (fill_time_limit)");
+                               " s (time_limit)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -117,7 +117,7 @@ namespace {
 // their first facets. TetGen meshes each alone: TetGen 1.5.0's boundary recovery can assert
 // ("removeedgebyflips: n >= 3") on the union where it succeeds on every part, and the parts
 // run side by side.
-std::vector<std::vector<std::size_t>> components(const VolumeMesh& mesh, const std::vector<BandFacet>& facets) {
+std::vector<std::vector<std::size_t>> components(const VolumeMesh& mesh, const std::vector<CavityFacet>& facets) {
   std::vector<std::int64_t> lead(mesh.point_count());
   for (std::size_t p = 0; p < lead.size(); ++p) lead[p] = static_cast<std::int64_t>(p);
   auto find = [&](std::int64_t v) {
@@ -166,7 +166,7 @@ struct OwnTriangles {
   std::string refusal;
 };
 
-OwnTriangles own_triangles_of(const VolumeMesh& mesh, const std::vector<BandFacet>& facets) {
+OwnTriangles own_triangles_of(const VolumeMesh& mesh, const std::vector<CavityFacet>& facets) {
   OwnTriangles out;
   out.of.resize(facets.size());
   for (std::size_t f = 0; f < facets.size(); ++f) {
@@ -181,9 +181,9 @@ OwnTriangles own_triangles_of(const VolumeMesh& mesh, const std::vector<BandFace
 }
 
 // own: the polygons as our triangles, or nullptr: as given (TetGen cuts them).
-PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const std::vector<std::size_t>& part,
-                     const FillSettings& settings, const fs::path& folder, const std::string& stem,
-                     std::size_t tolerance, const OwnTriangles* own) {
+PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<CavityFacet>& facets,
+                     const std::vector<std::size_t>& part, const FillSettings& settings, const fs::path& folder,
+                     const std::string& stem, std::size_t tolerance, const OwnTriangles* own) {
   PartOutput out;
   out.tolerance = tolerance;
   out.own_triangles = own != nullptr;
@@ -252,7 +252,7 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<BandFacet>& facet
 }
 
 // A part's facets layer by layer: the facets that name layer L bound layer L's bands alone.
-std::vector<std::vector<std::size_t>> by_layer(const std::vector<BandFacet>& facets,
+std::vector<std::vector<std::size_t>> by_layer(const std::vector<CavityFacet>& facets,
                                                const std::vector<std::size_t>& part) {
   std::map<std::int32_t, std::vector<std::size_t>> layers;
   for (const std::size_t f : part)
@@ -265,8 +265,8 @@ std::vector<std::vector<std::size_t>> by_layer(const std::vector<BandFacet>& fac
 
 }  // namespace
 
-FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>& facets, const FillSettings& settings,
-                            FillReport& report) {
+FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFacet>& facets,
+                            const FillSettings& settings, FillReport& report) {
   FillResult result;
   if (facets.empty()) return result;
   // Each part meshed alone, side by side; a part TetGen fails on is meshed again with tighter
@@ -375,4 +375,4 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<BandFacet>
   return result;
 }
 
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

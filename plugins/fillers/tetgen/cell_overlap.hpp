@@ -4,9 +4,9 @@
 // on the wrong side of its face, with TetGen's tetrahedra filling the same room.
 #include <basinmesh/data/volume_mesh.hpp>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 
 // Throws std::invalid_argument naming the two cells' types and a corner of the face.
 void check_cells_do_not_overlap(const VolumeMesh& mesh);
 
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 
 std::vector<std::array<std::int64_t, 3>> triangulate_planar(const std::vector<std::int64_t>& polygon,
                                                             const VolumeMesh& mesh) {
@@ -75,4 +75,4 @@ std::vector<std::array<std::int64_t, 3>> triangulate_planar(const std::vector<st
   return out;
 }
 
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling

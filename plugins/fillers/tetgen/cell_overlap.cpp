@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace basinmesh::assembly {
+namespace basinmesh::filling {
 
 void check_cells_do_not_overlap(const VolumeMesh& mesh) {
   struct Face {
@@ -44,4 +44,4 @@ void check_cells_do_not_overlap(const VolumeMesh& mesh) {
   }
 }
 
-}  // namespace basinmesh::assembly
+}  // namespace basinmesh::filling
