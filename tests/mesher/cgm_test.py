@@ -150,6 +150,7 @@ class Mesher(unittest.TestCase):
             r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA4")), str(out), "--set", f"grid.cells={cells}"],
                                capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("fill: no cavities: the mesh passes through", r.stderr)  # shared: no fault bands
             report = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreaterEqual(report["hex_fraction_by_count"], 0.75, cells)
             self.assertGreaterEqual(report["hex_fraction_by_volume"], 0.90, cells)
@@ -306,6 +307,27 @@ class Mesher(unittest.TestCase):
         # The paper's variable step (dichotomy) needs fewer iterations than its constant q = 0.5.
         for name in ("modelA1", "modelA2"):
             self.assertLess(iterations[(name, "dichotomy")], iterations[(name, "constant")], name)
+
+    def test_models_projection_unfolder_stands_the_columns_upright(self):
+        """workflows/cgm.yaml with unfolders.projection: on modelA1 (no fault, vertical box sides) a
+        grid node stands at one plan position on every horizon, so every column is vertical; modelA2
+        meshes with the shared placement too (its north side bends by 6 mm in plan, which the
+        projection keeps: the grid's border nodes between its samples stand that chord error off the
+        border, and the mapper puts them on it)."""
+        text = (SOURCE / "workflows" / "cgm.yaml").read_text().replace("unfolders.harmonic,  ", "unfolders.projection,")
+        text += "  report:   { type: writers.quality, in: { report: quality.report }, params: { path: report.json } }\n"
+        for name, tilt in (("modelA1", 1e-9), ("modelA2", None)):
+            out, report = self.tmp / f"{name}.vtu", self.tmp / f"{name}.json"
+            r = self.run_text(text, "--set", f"read.path={self.ringmesh(name)}", "--set", f"write.path={out}", "--set",
+                              f"report.path={report}")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("horizons projected", r.stderr)
+            stats = self.check(out, BOX_VOLUME, 1e-3)
+            metrics = {m["name"]: m for m in json.loads(report.read_text())["metrics"]}
+            if tilt is not None:
+                self.assertLess(metrics["column_tilt"]["max"], tilt)
+            else:
+                self.assertGreaterEqual(stats["hex_fraction_by_volume"], 0.9)
 
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {

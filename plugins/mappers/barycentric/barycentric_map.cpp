@@ -30,10 +30,17 @@ struct SideStep {
   Vec2 step;
 };
 
+// Slack, in barycentric coordinates, for a point just outside its triangle: a grid node on the
+// border may stand off the unfolded border by the chord error of the grid's own border (nodes
+// re-spaced along it between its samples, where the border is not straight: modelA2's north side
+// bends by 6 mm in plan, which unfolders.projection keeps). It is projected onto the border.
+constexpr double kInside = 1e-6;
+constexpr double kOnBorder = 1e-3;
+
 // The position on side `step` of point p (on or next to a fault path), or nothing outside the horizon.
 std::optional<std::pair<Vec3, std::int32_t>> on_side(const UnfoldedHorizon& h, const TriangleLocator& locator,
-                                                     const Vec2& p, const Vec2& step) {
-  const auto where = locator.locate({p[0] + step[0], p[1] + step[1]}, 1e-6);
+                                                     const Vec2& p, const Vec2& step, double slack = kInside) {
+  const auto where = locator.locate({p[0] + step[0], p[1] + step[1]}, slack);
   if (!where) return std::nullopt;
   return std::pair{locator.position(where->triangle, p), h.triangle_block[where->triangle]};
 }
@@ -213,7 +220,7 @@ GridStack map_to_3d(const GridStack& grids, const MapSettings& settings, MapRepo
             }
             steps[hi].push_back({n, c, step});
           }
-          const auto x = on_side(h, locator, p, step);
+          const auto x = on_side(h, locator, p, step, (g.flags[n] & kBorder) ? kOnBorder : kInside);
           if (!x) {
             char buffer[160];
             std::snprintf(buffer, sizeof buffer,
