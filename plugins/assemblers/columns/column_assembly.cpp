@@ -226,8 +226,6 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   UnfilledMesh out;
   out.mesh = std::make_shared<const VolumeMesh>(std::move(mesh));
   out.facets = std::move(surface.facets);
-  out.fault_triangles = surface.fault_triangles;
-  out.lip_crossings = faults.crossings;
   return out;
 }
 

@@ -720,8 +720,8 @@ GridStack match_once(const GridStack& grids, const MatchSettings& settings, Matc
 
 }  // namespace
 
-// Matched, and where too few nodes let a fault match, the grid refined there and matched again:
-// a column and a row through that cell on every horizon, max_refinements times at most.
+// Matched; where a fault finds too few nodes, the grid is refined there and matched again (a
+// column and a row through that cell on every horizon), max_refinements times at most.
 GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report) {
   GridStack base = grids;
   for (std::uint32_t round = 0;; ++round) {

@@ -179,6 +179,7 @@ std::size_t flip_held_triangles(SewnHorizon& sewn) {
 void find_turning_corners(Work& w, const Box& box) {
   auto& border = w.sewn.border;
   const std::size_t n = border.size();
+  if (n < 4) throw std::invalid_argument(w.where + ": its border has fewer than four corners");
   auto xy = [&](std::size_t k) {
     const Vec3& p = w.sewn.vertex_xyz[border[k % n]];
     return Vec2{p[0], p[1]};
@@ -190,7 +191,6 @@ void find_turning_corners(Work& w, const Box& box) {
     turn.emplace_back(-std::atan2(ux * vy - uy * vx, ux * vx + uy * vy), k);
   }
   std::sort(turn.begin(), turn.end());
-  if (n < 4) throw std::invalid_argument(w.where + ": its border has fewer than four corners");
   std::vector<std::size_t> picked;
   for (std::size_t c = 0; c < 4; ++c) picked.push_back(turn[c].second);
   std::sort(picked.begin(), picked.end());

@@ -12,8 +12,7 @@
 namespace basinmesh {
 
 struct CavityFacet {
-  std::vector<std::int64_t> polygon;  // point ids, counter-clockwise seen from outside the cavity or not (a facet
-                                      // between two cavities is seen from both)
+  std::vector<std::int64_t> polygon;  // point ids; a horizon facet counter-clockwise seen from above
   std::int32_t tag = -1;              // its face tag (horizon, fault, box side); -1 on a face shared with a cell
   bool emit = false;                  // whether the filler writes its tagged faces (else a cell beside it does)
   std::int32_t horizon = -1;          // a horizon facet with a cavity below it: that layer (= horizon index), and
@@ -29,8 +28,6 @@ class BASINMESH_API UnfilledMesh : public DataOf<UnfilledMesh> {
 
   std::shared_ptr<const VolumeMesh> mesh;  // every cell outside the cavities, cell arrays layer and block first
   std::vector<CavityFacet> facets;         // empty: nothing to fill
-  std::size_t fault_triangles = 0;         // the facets on faults, for the report
-  std::size_t lip_crossings = 0;  // where a fault's lips cross inside the cavities, both horizons meeting there
 };
 
 }  // namespace basinmesh
