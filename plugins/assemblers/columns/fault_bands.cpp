@@ -224,7 +224,7 @@ class Surface {
   }
   // Triangles added from now on with the edge (u, v) are cut in two at point x (on that edge).
   void split_edge(std::int64_t u, std::int64_t v, std::int64_t x) { splits_[{std::min(u, v), std::max(u, v)}] = x; }
-  // The layers of the facets added from now on (BandFacet::layers).
+  // The layers of the facets added from now on (CavityFacet::layers).
   void in_layers(std::int32_t a, std::int32_t b = -1) { layers_ = {a, b}; }
   // What the pyramids of add_shared_quad must not cross.
   void avoid(TriangleObstacles obstacles) { obstacles_ = std::move(obstacles); }
@@ -237,7 +237,7 @@ class Surface {
   // towards `inside`), whose four triangles the fill meets; where that pyramid would be poor or
   // cross the fault, the column cell is cut from its centre instead and the fill meets the
   // quad's two triangles.
-  // `tag`: the face's own tag, written by the bands when `emit`; `horizon`: see BandFacet.
+  // `tag`: the face's own tag, written by the bands when `emit`; `horizon`: see CavityFacet.
   void add_shared_quad(const std::array<std::int64_t, 4>& q, const Vec3& inside, double depth, std::int32_t layer,
                        std::int32_t block, std::int32_t tag, bool emit, std::int32_t horizon = -1) {
     Vec3 centre{0, 0, 0};

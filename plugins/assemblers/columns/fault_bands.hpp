@@ -42,9 +42,6 @@ struct FaultSurface;  // fault_surface.hpp
 FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const FaultSurface& faults,
                             const VolumeMesh& mesh);
 
-// A facet of the surface around the bands (the cavities left to the filler).
-using BandFacet = CavityFacet;
-
 // A pyramid on a column cell's quad face, its apex inside the band: the cell stays a
 // hexahedron (or wedge) and the band's tetrahedra meet the pyramid's four triangles.
 struct BandPyramid {
@@ -53,7 +50,7 @@ struct BandPyramid {
 };
 
 struct BandSurface {
-  std::vector<BandFacet> facets;
+  std::vector<CavityFacet> facets;
   std::vector<BandPyramid> pyramids;
   std::set<FaceKey> split_faces;  // quad faces of column cells that meet the bands as two triangles
   std::vector<std::pair<std::array<std::int64_t, 4>, std::int32_t>> quad_faces;  // tagged faces the bands write

@@ -15,7 +15,7 @@ namespace basinmesh::assembly {
 struct FaultSurface {
   struct Triangle {
     std::array<std::int64_t, 3> corners;
-    std::array<std::int32_t, 2> layers;  // BandFacet::layers
+    std::array<std::int32_t, 2> layers;  // CavityFacet::layers
     std::int32_t tag;                    // the fault's face tag
   };
   std::vector<Triangle> triangles;

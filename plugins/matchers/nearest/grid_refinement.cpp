@@ -123,7 +123,7 @@ std::array<std::uint32_t, 2> cell_containing(const GridStack& grids, std::size_t
       if (cross(a, b, p) >= 0 && cross(b, c, p) >= 0 && cross(c, e, p) >= 0 && cross(e, a, p) >= 0) return {i, j};
       if (const double da = dist(a, p); da < d) {
         d = da;
-        nearest = {std::min(i, grids.ni - 2), std::min(j, grids.nj - 2)};
+        nearest = {i, j};
       }
     }
   return nearest;

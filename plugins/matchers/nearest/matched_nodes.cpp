@@ -723,8 +723,9 @@ GridStack match_once(const GridStack& grids, const MatchSettings& settings, Matc
 // Matched; where a fault finds too few nodes, the grid is refined there and matched again (a
 // column and a row through that cell on every horizon), max_refinements times at most.
 GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report) {
-  GridStack base = grids;
+  std::optional<GridStack> refined;  // the grids with the lines inserted so far (none: the input, not copied)
   for (std::uint32_t round = 0;; ++round) {
+    const GridStack& base = refined ? *refined : grids;
     MatchReport attempt;
     attempt.refined = 2 * round;
     std::optional<Refinement> wish;
@@ -742,7 +743,7 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
       wish = Refinement{few.horizon, few.at};
     }
     const auto [i, j] = cell_containing(base, wish->horizon, wish->at);
-    base = insert_row(insert_column(base, i), j);
+    refined = insert_row(insert_column(base, i), j);
   }
 }
 
