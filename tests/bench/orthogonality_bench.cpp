@@ -1,11 +1,15 @@
 // The cost of one steepest-descent step of optimizers.orthogonality: the objective's value (each
 // Armijo trial) and its gradient (closed form), every interior node of a
 // jittered 1000 x 1000 horizon free (jitter 0.1: no quad folded, so the value runs to the end).
-// Beside BM_Sweep/1000, one Gauss-Seidel sweep of the smoother on the same kind of grid.
+// Beside BM_Sweep/1000, one Gauss-Seidel sweep of the smoother on the same kind of grid; and
+// BM_GridMeasures/1000, what the optimizer's guard pays per round: the grid measures of
+// analyzers.quality and their summaries.
 #include "jittered_grid.hpp"
 #include "orthogonality_objective.hpp"
 
 #include <benchmark/benchmark.h>
+#include <basinmesh/data/grid_quality.hpp>
+#include <basinmesh/data/quality_report.hpp>
 
 #include <memory>
 
@@ -46,6 +50,16 @@ void BM_OrthogonalityGradient(benchmark::State& state) {
   state.counters["free_nodes"] = static_cast<double>(p.objective->nodes().size());
 }
 BENCHMARK(BM_OrthogonalityGradient)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+void BM_GridMeasures(benchmark::State& state) {
+  Problem& p = problem(static_cast<std::uint32_t>(state.range(0)));
+  for (auto _ : state) {
+    const GridQuality q = grid_quality(p.grids);
+    benchmark::DoNotOptimize(QualityReport::summarize(q.orthogonality, 0, 1, 1).p5);
+    benchmark::DoNotOptimize(QualityReport::summarize(q.column_tilt, 0, 90, 1).p95);
+  }
+}
+BENCHMARK(BM_GridMeasures)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace basinmesh::optimization

@@ -6,7 +6,7 @@ basinmesh_add_python_test(cgm_models mesher/cgm_test.py -k modelA -k models)
 basinmesh_add_python_test(cgm_optimisation mesher/cgm_test.py -k quality -k smoothing)
 basinmesh_add_python_test(cgm_alignment mesher/cgm_test.py -k aligned)
 basinmesh_add_python_test(cgm_bands mesher/cgm_test.py -k bands_dipping -k bands_three -k bands_oblique -k bands_fill
-                          -k bands_fail)
+                          -k bands_fail -k bands_folded)
 basinmesh_add_python_test(cgm_bands_models mesher/cgm_test.py -k bands_model -k bands_mesh)
 basinmesh_add_python_test(cgm_bands_optimizer mesher/cgm_test.py -k bands_orthogonality)
 # The assembler's geometry: the apex of a column cell cut from one point (the deepest point of

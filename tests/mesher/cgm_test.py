@@ -553,6 +553,46 @@ class FaultBands(unittest.TestCase):
         self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
         self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
 
+    def test_bands_folded_optimizer_never_trades_one_measure_for_another(self):
+        """A folded basin (300 m) with an oblique dipping fault, the paper's placement: there the
+        descent straightens the worst quads beside the fault by bending their neighbours and tilting
+        their columns, so with guard false the orthogonality's 5th percentile falls and the tilt's
+        95th percentile rises (0.9909 -> 0.9906, 0.27 -> 0.67 degrees at 50 x 30). With the guard
+        (the default) no grid measure of the report gets worse than without the optimizer, and the
+        log says how many rounds it undid."""
+        faults = [(5000, 3000, 20, 60, 120)]
+        text = synthetic("OUT", faults, (250, 300, 200, 350), fold=300).replace(
+            "matchers.nearest,    in: { grids: grid.grids }",
+            "matchers.nearest,    in: { grids: grid.grids }, params: { placement: per_horizon }").replace(
+            "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
+            "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }\n"
+            "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }").replace(
+            "write:    { type: writers.vtu,         in: { mesh: fill.mesh }",
+            "quality:  { type: analyzers.quality,   in: { mesh: fill.mesh, grids: orthogonalize.grids } }\n"
+            "  report:   { type: writers.quality,     in: { report: quality.report }, params: { path: REPORT } }\n"
+            "  write:    { type: writers.vtu,         in: { mesh: quality.mesh }")
+        heave = 120 / math.tan(math.radians(60)) * 6000 / math.cos(math.radians(20))
+        runs = {}
+        for name, args in (("without", ["--skip", "orthogonalize"]), ("traded", ["--set", "orthogonalize.guard=false"]),
+                           ("guarded", [])):
+            out, report = self.tmp / f"{name}.vtu", self.tmp / f"{name}.json"
+            r = self.run_text(text.replace("OUT", str(out)).replace("REPORT", str(report)), *args)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.check(out, (60e6 - heave) * 1100, 1e-3)
+            quality = {m["name"]: m for m in json.loads(report.read_text())["metrics"]}
+            runs[name] = {"orthogonality": quality["orthogonality"], "column_tilt": quality["column_tilt"], "log": r.stderr}
+        plain, traded, guarded = runs["without"], runs["traded"], runs["guarded"]
+        self.assertLess(traded["orthogonality"]["p5"], plain["orthogonality"]["p5"])
+        self.assertGreater(traded["column_tilt"]["p95"], plain["column_tilt"]["p95"] + 0.2)
+        for quantity in ("min", "p5", "mean"):
+            self.assertGreaterEqual(guarded["orthogonality"][quantity], plain["orthogonality"][quantity], quantity)
+        for quantity in ("mean", "p95"):
+            self.assertLessEqual(guarded["column_tilt"][quantity], plain["column_tilt"][quantity], quantity)
+        undone = re.search(r"rounds undone, (\d+) by the guard", guarded["log"])
+        self.assertIsNotNone(undone, guarded["log"])
+        self.assertGreater(int(undone.group(1)), 0)
+        self.assertIn("(undone: a grid measure got worse)", guarded["log"])
+
     def test_bands_orthogonality_optimizer_with_shared_placement(self):
         """With placement shared the assembler cuts the cells beside a fault path in ways the
         objective does not see: fault_neighbours auto keeps those nodes fixed there (1990 fewer

@@ -115,7 +115,8 @@ TEST_P(EveryTerm, GradientMatchesCentralDifferences) {
 INSTANTIATE_TEST_SUITE_P(OrthogonalityObjective, EveryTerm,
                          ::testing::Values(ObjectiveWeights{1.5, 0, 2.0, 0.1, 2},     // the worst corners weigh more
                                            ObjectiveWeights{0.5, 0.02, 1.0, 0.0, 1},  // a smoothed |cos|
-                                           ObjectiveWeights{0.5, 1e-3, 2.0, 1e-3, 1, 0.05}));  // the defaults
+                                           ObjectiveWeights{0.5, 1e-3, 2.0, 1e-3, 1, 0.05},          // the defaults
+                                           ObjectiveWeights{0.5, 1e-3, 2.0, 1e-3, 2, 0.05, true}));  // per quad
 
 TEST(OrthogonalityObjective, FoldedQuadsAreInadmissible) {
   const GridStack grids = two_horizons(8);

@@ -3,6 +3,7 @@
 #include "surface_distance.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
+#include <basinmesh/data/grid_quality.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,12 +27,6 @@ void add(QualityReport& report, std::string name, std::string unit, std::vector<
   Metric m{std::move(name), std::move(unit), std::move(values), {}};
   m.summary = QualityReport::summarize(m.values, low, high, bins);
   report.metrics.push_back(std::move(m));
-}
-
-double angle_deviation(const Vec2& o, const Vec2& a, const Vec2& b) {
-  const double ux = a[0] - o[0], uy = a[1] - o[1], vx = b[0] - o[0], vy = b[1] - o[1];
-  const double theta = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
-  return std::abs(theta * kDegree - 90.0);
 }
 
 }  // namespace
@@ -126,36 +121,7 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
 }
 
 void measure_grids(const GridStack& grids, QualityReport& report) {
-  std::vector<double> orthogonality, deviation, tilt;
-  for (const auto& g : grids.horizons) {
-    if (g.xyz.size() != grids.nodes_per_horizon()) continue;
-    for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
-      for (std::uint32_t i = 0; i + 1 < grids.ni; ++i) {
-        const auto& walls = g.edge_fault[grids.node(i, j)];
-        if (walls[kDiagonal] >= 0 || walls[kAntiDiagonal] >= 0) continue;  // two triangles, not a quad
-        const std::array<Vec3, 4> p = quad_corners(grids, g, i, j);
-        double worst = 0;
-        for (int k = 0; k < 4; ++k)
-          worst = std::max(worst, angle_deviation({p[k][0], p[k][1]}, {p[(k + 1) % 4][0], p[(k + 1) % 4][1]},
-                                                  {p[(k + 3) % 4][0], p[(k + 3) % 4][1]}));
-        orthogonality.push_back(quad_orthogonality(p));
-        deviation.push_back(worst);
-      }
-  }
-  for (std::size_t h = 0; h + 1 < grids.horizons.size(); ++h) {
-    const HorizonGrid& top = grids.horizons[h];
-    const HorizonGrid& bottom = grids.horizons[h + 1];
-    if (top.xyz.empty() || bottom.xyz.empty()) continue;
-    for (std::uint32_t j = 0; j < grids.nj; ++j)
-      for (std::uint32_t i = 0; i < grids.ni; ++i) {
-        // One column edge per node, on the side of its first sector inside the grid.
-        const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
-        const std::size_t n = grids.node(i, j);
-        const Vec3& a = copy_xyz(top, n, node_copy(grids, top, i, j, sector));
-        const Vec3& b = copy_xyz(bottom, n, node_copy(grids, bottom, i, j, sector));
-        tilt.push_back(std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * kDegree);
-      }
-  }
+  GridQuality q = grid_quality(grids);
   // Fidelity: every node and split copy against its own horizon's triangles (PITFALLS §2.3).
   std::vector<double> distance;
   if (grids.unfolded)
@@ -166,9 +132,9 @@ void measure_grids(const GridStack& grids, QualityReport& report) {
       for (const auto& p : g.xyz) distance.push_back(to_horizon(p));
       for (const auto& copy : g.splits) distance.push_back(to_horizon(copy.xyz));
     }
-  add(report, "orthogonality", "", std::move(orthogonality), 0.0, 1.0, 20);
-  add(report, "xy_angle_deviation", "deg", std::move(deviation), 0.0, 90.0, 18);
-  add(report, "column_tilt", "deg", std::move(tilt), 0.0, 90.0, 18);
+  add(report, "orthogonality", "", std::move(q.orthogonality), 0.0, 1.0, 20);
+  add(report, "xy_angle_deviation", "deg", std::move(q.xy_angle_deviation), 0.0, 90.0, 18);
+  add(report, "column_tilt", "deg", std::move(q.column_tilt), 0.0, 90.0, 18);
   if (!distance.empty()) add(report, "node_to_horizon_distance", "m", std::move(distance), 0.0, 1.0, 20);
 }
 

@@ -198,28 +198,36 @@ std::optional<std::array<Vec3, 8>> column_cell(const GridStack& grids, std::size
 double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g,
                                           bool check) const {
   double sum = 0;
+  const double p = weights_.exponent, e2 = weights_.epsilon * weights_.epsilon;
   for (const Quad& q : quads_[horizon]) {
-    std::array<Vec3, 4> p{};
-    for (int k = 0; k < 4; ++k) p[k] = at(q.c[k], z);
+    std::array<Vec3, 4> x{};
+    for (int k = 0; k < 4; ++k) x[k] = at(q.c[k], z);
+    std::array<CornerTerm, 4> t{};
+    double cos2 = 0;  // over the quad's four corners, for per_quad
     for (int k = 0; k < 4; ++k) {
       const int a = (k + 1) % 4, b = (k + 3) % 4;
-      const CornerTerm t =
-          corner_term(p[k], p[a], p[b], weights_.exponent, weights_.epsilon * weights_.epsilon, g != nullptr);
+      t[k] = weights_.per_quad ? corner_term(x[k], x[a], x[b], 1, 0, g != nullptr)
+                               : corner_term(x[k], x[a], x[b], p, e2, g != nullptr);
       // Folded in plan, or bent past the floor (|cos| grows with |theta - 90deg|).
-      if (check && (!(plan_turn(p[k], p[a], p[b]) > 0) || !(t.cos2 <= q.cos_max * q.cos_max)))
+      if (check && (!(plan_turn(x[k], x[a], x[b]) > 0) || !(t[k].cos2 <= q.cos_max * q.cos_max)))
         return std::numeric_limits<double>::infinity();
-      sum += t.value;
-      if (!g) continue;
+      cos2 += t[k].cos2;
+      if (!weights_.per_quad) sum += t[k].value;
+    }
+    if (weights_.per_quad) sum += shaped(cos2, p, e2);
+    if (!g) continue;
+    const double scale = weights_.per_quad ? shaped_slope(cos2, p, e2) : 1;  // d F(sum cos^2) = F' d sum
+    for (int k = 0; k < 4; ++k) {
       // Into the plan variables: the height moves with them along the linearised horizon.
       auto add = [&](const Corner& c, const Vec3& gp) {
         if (c.var < 0) return;
         const auto n = static_cast<std::size_t>(c.var);
-        (*g)[2 * n] += gp[0] + slope_[n][0] * gp[2];
-        (*g)[2 * n + 1] += gp[1] + slope_[n][1] * gp[2];
+        (*g)[2 * n] += scale * (gp[0] + slope_[n][0] * gp[2]);
+        (*g)[2 * n + 1] += scale * (gp[1] + slope_[n][1] * gp[2]);
       };
-      add(q.c[k], t.go);
-      add(q.c[a], t.ga);
-      add(q.c[b], t.gb);
+      add(q.c[k], t[k].go);
+      add(q.c[(k + 1) % 4], t[k].ga);
+      add(q.c[(k + 3) % 4], t[k].gb);
     }
   }
   return sum;

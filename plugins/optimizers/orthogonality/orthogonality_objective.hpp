@@ -46,6 +46,11 @@ struct ObjectiveWeights {
   double stiffness = 1e-3;
   int threads = 1;
   double tilt_epsilon = 1e-3;  // epsilon of the column terms' F
+  // F of each quad's sum of cos^2 over its four corners instead of the sum of each corner's F:
+  // with exponent 1/2 a smoothed norm per quad, which the quad's worst corner follows. (A planar
+  // quad's corner deviations from 90 degrees sum to zero, so the sum of their |cos| is the same
+  // whether two corners bear the error or all four: orthogonality, the worst corner, is not.)
+  bool per_quad = false;
 };
 
 class OrthogonalityObjective {

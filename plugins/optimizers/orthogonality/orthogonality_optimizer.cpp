@@ -6,6 +6,8 @@
 #include "worst_quads.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
+#include <basinmesh/data/grid_quality.hpp>
+#include <basinmesh/data/quality_report.hpp>
 #include <basinmesh/optim/steepest_descent.hpp>
 
 #include <algorithm>
@@ -23,6 +25,22 @@ constexpr double kHeldCell = 0.05;
 
 double tilt_degrees(const Vec3& a, const Vec3& b) {
   return std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
+}
+
+// The grid measures analyzers.quality reports that the guard keeps from getting worse.
+struct Measures {
+  double orthogonality_min, orthogonality_p5, orthogonality_mean, tilt_mean, tilt_p95;
+};
+Measures measures(const GridStack& grids) {
+  const GridQuality q = grid_quality(grids);
+  const MetricSummary o = QualityReport::summarize(q.orthogonality, 0, 1, 1);
+  const MetricSummary t = QualityReport::summarize(q.column_tilt, 0, 90, 1);
+  return {o.min, o.p5, o.mean, t.mean, t.p95};
+}
+bool no_worse(const Measures& a, const Measures& than) {
+  return a.orthogonality_min >= than.orthogonality_min && a.orthogonality_p5 >= than.orthogonality_p5 &&
+         a.orthogonality_mean >= than.orthogonality_mean && a.tilt_mean <= than.tilt_mean &&
+         a.tilt_p95 <= than.tilt_p95;
 }
 
 // The nodes of a horizon either step may move: interior, not on a fault path, and beside one only
@@ -92,7 +110,7 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
 }
 
 // The descent of the header on `out`, in rounds.
-void descend(GridStack& out, const OrthogonalitySettings& settings,
+void descend(GridStack& out, const OrthogonalitySettings& settings, const Measures& input,
              std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, OrthogonalityReport& report) {
   const std::size_t nh = out.horizons.size();
   std::vector<std::vector<double>> quality(nh);
@@ -106,7 +124,7 @@ void descend(GridStack& out, const OrthogonalitySettings& settings,
                                [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
   OrthogonalityObjective objective(out, free,
                                    {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness,
-                                    settings.threads, settings.tilt_epsilon});
+                                    settings.threads, settings.tilt_epsilon, settings.per_quad});
   const auto& nodes = objective.nodes();
   report.free = nodes.size();
   if (nodes.empty()) return;
@@ -155,40 +173,61 @@ void descend(GridStack& out, const OrthogonalitySettings& settings,
   optim::DescentSettings descent;
   descent.max_iterations = settings.max_iterations;
   double rho = objective.step_scale();
-  // The free nodes' state before a round, to undo it: positions, reference positions, slopes.
-  std::vector<Vec3> xyz_before(nodes.size());
-  std::vector<Vec2> uv_before(nodes.size()), slope_before;
+  // The free nodes' state, to go back to: positions, reference positions, slopes, variables.
+  struct State {
+    std::vector<Vec3> xyz;
+    std::vector<Vec2> uv, slope;
+    std::vector<double> z;
+  };
+  auto save = [&] {
+    State state{std::vector<Vec3>(nodes.size()), std::vector<Vec2>(nodes.size()), slope, z};
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const HorizonGrid& g = out.horizons[nodes[k].horizon];
+      state.xyz[k] = g.xyz[nodes[k].node];
+      state.uv[k] = g.uv[nodes[k].node];
+    }
+    return state;
+  };
+  auto restore = [&](const State& state) {
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      HorizonGrid& g = out.horizons[nodes[k].horizon];
+      g.xyz[nodes[k].node] = state.xyz[k];
+      g.uv[nodes[k].node] = state.uv[k];
+    }
+    slope = state.slope;
+    linearise();
+    z = state.z;
+  };
+  // The guard's choice: the last round whose stack no grid measure finds worse than the input.
+  State chosen = save();
+  int rounds = 0, chosen_round = 0;
   for (int round = 0; round < settings.rounds; ++round) {
-    const std::vector<double> start = z;
+    const State before_round = save();
     const optim::DescentResult d = optim::steepest_descent(objective, z, rho, descent);
     report.iterations += static_cast<std::size_t>(d.iterations);
     report.halvings += static_cast<std::size_t>(d.halvings);
     if (d.iterations == 0) break;
     rho = d.step;
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const HorizonGrid& g = out.horizons[nodes[k].horizon];
-      xyz_before[k] = g.xyz[nodes[k].node];
-      uv_before[k] = g.uv[nodes[k].node];
-    }
-    slope_before = slope;
     const std::size_t kept = land(z, true);
     const std::vector<double> exact = objective.variables();
     const double value = objective.value(exact);
     if (!(value < current)) {  // folded, or worse once on the horizons: undo the round
-      for (std::size_t k = 0; k < nodes.size(); ++k) {
-        HorizonGrid& g = out.horizons[nodes[k].horizon];
-        g.xyz[nodes[k].node] = xyz_before[k];
-        g.uv[nodes[k].node] = uv_before[k];
-      }
-      slope = slope_before;
-      linearise();
-      z = start;
+      restore(before_round);
       ++report.undone;
       break;
     }
     report.kept += kept;
     current = value;
     z = exact;
+    ++rounds;
+    if (settings.guard && no_worse(measures(out), input)) {
+      chosen = save();
+      chosen_round = rounds;
+    }
+  }
+  if (settings.guard && chosen_round < rounds) {
+    restore(chosen);
+    report.guarded = static_cast<std::size_t>(rounds - chosen_round);
   }
   const auto after = objective.terms(z);
   report.corners_after = after.corners;
@@ -201,11 +240,19 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
                                  OrthogonalityReport& report) {
   GridStack out = grids;
   std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(out.horizons.size());
-  descend(out, settings, plans, report);
+  const Measures input = settings.guard ? measures(out) : Measures{};
+  descend(out, settings, input, plans, report);
   if (settings.lift) {
     std::vector<std::vector<std::uint8_t>> movable;
     for (const HorizonGrid& g : out.horizons) movable.push_back(movable_nodes(out, g, settings));
     lift_worst_quads(out, movable, kHeldMargin, plans, report.lift);
+    if (settings.guard && !no_worse(measures(out), input)) {  // it tilted columns, or bent other quads
+      for (auto m = report.lift.moved.rbegin(); m != report.lift.moved.rend(); ++m) {
+        out.horizons[m->horizon].xyz[m->node] = m->xyz;
+        out.horizons[m->horizon].uv[m->node] = m->uv;
+      }
+      report.lift.undone = true;
+    }
   }
   return out;
 }

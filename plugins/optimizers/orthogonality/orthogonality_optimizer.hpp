@@ -10,6 +10,13 @@
 // or is folded in plan, is undone. The stack that comes out is never worse than the one that
 // went in, by the objective, and never folded. Then, with `lift`, the quads it held are lifted
 // one corner at a time (worst_quads.hpp): the descent's sum cannot raise the minimum.
+// With `guard`, the result is also never worse by the grid measures analyzers.quality reports
+// (orthogonality's worst quad, 5th percentile and mean; column tilt's mean and 95th percentile):
+// the last round that keeps all five at least as good as the input is the one kept, and a lift
+// that does not is undone. A lower sum is not enough: beside a dipping fault with the paper's
+// placement the descent straightens the worst quads by bending their neighbours and tilting their
+// columns (on a folded synthetic basin the 5th percentile falls and the tilt's 95th rises), and
+// the user asked for every measure better, not for a trade.
 //
 // Why not only a Laplacian: harmonic smoothing spreads the distortion a matched fault node or an
 // aligned border node makes, and on modelA2 lowers the mean orthogonality (0.986 -> 0.984 with
@@ -23,6 +30,7 @@ namespace basinmesh::optimization {
 struct OrthogonalitySettings {
   double exponent = 0.5;              // of F (see the objective): with epsilon, a smoothed |.|
   double epsilon = 1e-3;              // of F for the corners
+  bool per_quad = false;              // F of each quad's sum of cos^2, not the sum of each corner's F
   double tilt_epsilon = 0.05;         // of F for the columns
   double verticality = 2;             // weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)
   double stiffness = 1e-3;            // the pull towards the start, per squared mean edge length
@@ -33,6 +41,7 @@ struct OrthogonalitySettings {
   int rounds = 3;                     // landings on the horizons
   int max_iterations = 30;            // descent steps per round
   bool lift = true;                   // then the quads the descent held lifted (worst_quads.hpp)
+  bool guard = true;                  // a round or the lift that worsens a grid measure is undone
   int threads = 1;                    // horizons in parallel; the result does not depend on it
 };
 
@@ -41,7 +50,8 @@ struct OrthogonalityReport {
   std::size_t iterations = 0;                    // accepted descent steps
   std::size_t halvings = 0;                      // Armijo step halvings
   std::size_t kept = 0;                          // landings refused (off the node's block): the node stayed
-  std::size_t undone = 0;                        // rounds undone
+  std::size_t undone = 0;                        // rounds undone (worse, or folded)
+  std::size_t guarded = 0;                       // last rounds undone by the guard
   double corners_before = 0, corners_after = 0;  // sum of the corner terms the free nodes touch
   double columns_before = 0, columns_after = 0;  // sum of the column terms over their column edges
   LiftReport lift;                               // the worst quads lifted after the descent

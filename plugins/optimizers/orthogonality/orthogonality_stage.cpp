@@ -25,8 +25,8 @@ class OrthogonalityOptimizer final : public Stage {
             "hexahedron's scaled Jacobian below the worst at the start. After each round "
             "the nodes land on their own horizon inside their own fault block and the heights are "
             "linearised again; a round that is not better once landed is undone, so the output is never "
-            "worse than the input by the objective. Horizons are evaluated in parallel; the result does "
-            "not depend on the thread count.")
+            "worse than the input by the objective; with guard, never worse by the grid measures either. "
+            "Horizons are evaluated in parallel; the result does not depend on the thread count.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors moved")
         .param<double>("verticality", 2.0,
@@ -46,6 +46,11 @@ class OrthogonalityOptimizer final : public Stage {
         .range(0.5, 8)
         .param<double>("epsilon", 1e-3, "of the corners' F: where the smoothed |x| turns quadratic (a cosine)")
         .range(0, 1)
+        .param<std::string>("corners", "each",
+                            "each: the sum of every corner's F(cos^2); quad: the sum over the quads of F of their "
+                            "four corners' cos^2 summed, a smoothed norm per quad that its worst corner (what "
+                            "orthogonality measures) follows")
+        .choices({"each", "quad"})
         .param<double>("tilt_epsilon", 0.05,
                        "of the columns' F: where the smoothed |x| turns quadratic (a tangent; 0.05 is 2.9 degrees): "
                        "a smoothed |tan| would straighten most columns fully and let a few lean further (on modelA5 "
@@ -72,7 +77,11 @@ class OrthogonalityOptimizer final : public Stage {
         .param<bool>("lift", true,
                      "after the descent, each movable corner of the quads it held (the worst, and those within a "
                      "tenth of the way from the worst to 1) moves to where the quads around it are best, their "
-                     "worst first: the descent's sum cannot raise the minimum");
+                     "worst first: the descent's sum cannot raise the minimum")
+        .param<bool>("guard", true,
+                     "a round of the descent, or the lift, that makes a grid measure analyzers.quality reports worse "
+                     "(orthogonality's worst quad, 5th percentile or mean; column tilt's mean or 95th percentile) "
+                     "is undone: the optimizer then never trades one of them for the others");
   }
 
   void run(RunContext& ctx) override {
@@ -83,6 +92,7 @@ class OrthogonalityOptimizer final : public Stage {
     settings.exponent = p.real("exponent");
     settings.epsilon = p.real("epsilon");
     settings.tilt_epsilon = p.real("tilt_epsilon");
+    settings.per_quad = p.string("corners") == "quad";
     const std::string neighbours = p.string("fault_neighbours");
     const auto& in = *ctx.in<GridStack>("grids");
     settings.free_fault_neighbours = neighbours == "free" || (neighbours == "auto" && fault_walls_move(in));
@@ -92,6 +102,7 @@ class OrthogonalityOptimizer final : public Stage {
     settings.rounds = static_cast<int>(p.integer("rounds"));
     settings.max_iterations = static_cast<int>(p.integer("max_iterations"));
     settings.lift = p.boolean("lift");
+    settings.guard = p.boolean("guard");
     settings.threads = ctx.threads();
     OrthogonalityReport report;
     auto grids = optimize_orthogonality(in, settings, report);
@@ -100,11 +111,13 @@ class OrthogonalityOptimizer final : public Stage {
                   report.corners_before, report.corners_after, report.columns_before, report.columns_after);
     ctx.info(std::to_string(report.free) + " free nodes, " + sums + " (" + std::to_string(report.iterations) +
              " steps, " + std::to_string(report.halvings) + " step halvings, " + std::to_string(report.undone) +
-             " rounds undone, " + std::to_string(report.kept) + " landings refused)");
+             " rounds undone, " + std::to_string(report.guarded) + " by the guard, " + std::to_string(report.kept) +
+             " landings refused)");
     if (settings.lift) {
       char lift[200];
-      std::snprintf(lift, sizeof lift, "%zu worst quads lifted in %zu node moves: worst orthogonality %.4f -> %.4f",
-                    report.lift.quads, report.lift.moves, report.lift.worst_before, report.lift.worst_after);
+      std::snprintf(lift, sizeof lift, "%zu worst quads lifted in %zu node moves: worst orthogonality %.4f -> %.4f%s",
+                    report.lift.quads, report.lift.moves, report.lift.worst_before, report.lift.worst_after,
+                    report.lift.undone ? " (undone: a grid measure got worse)" : "");
       ctx.info(lift);
     }
     ctx.out("grids", std::move(grids));

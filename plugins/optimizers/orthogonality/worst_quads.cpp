@@ -175,9 +175,14 @@ void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8
       if (!low.empty() && !plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);
       for (const auto& [q, quad] : low) {
         const auto qi = static_cast<std::uint32_t>(quad % grids.ni), qj = static_cast<std::uint32_t>(quad / grids.ni);
-        for (const CornerAt& c : kWhole)
-          if (movable[h][grids.node(qi + c.di, qj + c.dj)])
-            report.moves += lift_node(grids, h, qi + c.di, qj + c.dj, *plans[h]);
+        for (const CornerAt& c : kWhole) {
+          const std::size_t v = grids.node(qi + c.di, qj + c.dj);
+          if (!movable[h][v]) continue;
+          const MovedNode was{h, v, grids.horizons[h].xyz[v], grids.horizons[h].uv[v]};
+          const std::size_t steps = lift_node(grids, h, qi + c.di, qj + c.dj, *plans[h]);
+          report.moves += steps;
+          if (steps) report.moved.push_back(was);
+        }
       }
     }
     if (report.moves == moves) break;

@@ -19,10 +19,18 @@
 
 namespace basinmesh::optimization {
 
+struct MovedNode {
+  std::size_t horizon, node;
+  Vec3 xyz;  // where it was before the move
+  Vec2 uv;
+};
+
 struct LiftReport {
   std::size_t quads = 0;                     // quads lifted
   std::size_t moves = 0;                     // accepted node moves
   double worst_before = 1, worst_after = 1;  // the stack's worst whole-quad orthogonality
+  std::vector<MovedNode> moved;              // in move order: undone in reverse, they put the stack back
+  bool undone = false;                       // by the optimizer's guard: it made a grid measure worse
 };
 
 // Every whole quad's orthogonality (kernel quad_orthogonality, as analyzers.quality reports it),
