@@ -93,5 +93,41 @@ TEST(SteepestDescent, AnInadmissibleStartIsLeftAlone) {
   EXPECT_EQ(z[0], 1);
 }
 
+TEST(SteepestDescent, HoldsAnElementAtItsBoundAndMovesTheRest) {
+  // (z_k - k)^2 + 3 (z_0 - 1)^2 with z_0 <= 0.5 and z_0 starting at its bound: its own minimum
+  // (0.75) lies past the bound, so every step along the whole gradient is refused and the plain
+  // descent stops at once; the active-set one holds z_0 and moves z_1 and z_2 to their minimum.
+  struct Bounded : Quadratic {
+    double value(const std::vector<double>& z) const {
+      return z[0] > 0.5 ? std::numeric_limits<double>::infinity() : Quadratic::value(z) + 3 * (z[0] - 1) * (z[0] - 1);
+    }
+    double gradient(const std::vector<double>& z, std::vector<double>& g) {
+      Quadratic::gradient(z, g);
+      g[0] += 6 * (z[0] - 1);
+      return value(z);
+    }
+  };
+  struct Holding : Bounded {
+    std::size_t hold(const std::vector<double>& z, std::vector<double>& g) const {
+      if (!(z[0] > 0.5) || g[0] == 0) return 0;
+      g[0] = 0;
+      return 1;
+    }
+  };
+  Bounded plain;
+  plain.c = {1, 1, 1};
+  std::vector<double> z{0.5, 0, 0};
+  EXPECT_EQ(steepest_descent(plain, z, 0.25).iterations, 0);
+  Holding holding;
+  holding.c = {1, 1, 1};
+  DescentSettings s;
+  s.relative_decrease = 0;
+  const DescentResult r = steepest_descent(holding, z, 0.25, s);
+  EXPECT_GT(r.holds, 0);
+  EXPECT_EQ(z[0], 0.5);
+  EXPECT_NEAR(z[1], 1, 1e-6);
+  EXPECT_NEAR(z[2], 2, 1e-6);
+}
+
 }  // namespace
 }  // namespace basinmesh::optim

@@ -490,8 +490,8 @@ class FaultBands(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             sums = re.search(r"sum of corner terms (\S+) -> (\S+), of column terms (\S+) -> (\S+) ", r.stderr)
             corners_before, corners_after, columns_before, columns_after = map(float, sums.groups())
-            self.assertLessEqual(corners_after, corners_before)
-            self.assertLess(columns_after, 0.5 * columns_before)
+            self.assertLess(corners_after, corners_before)
+            self.assertLess(columns_after, 0.99 * columns_before)  # most of the sum: the fault's pillars, which stay
             self.check(out, (60e6 - heave) * 1100, 1e-5)
             outs.append(out.read_bytes())
         self.assertEqual(outs[0], outs[1])
@@ -528,16 +528,16 @@ class FaultBands(unittest.TestCase):
 
     def test_bands_orthogonality_optimizer_on_model_a4(self):
         """The same on modelA4, which the bands mesh since its crossing lips are rebuilt. With the
-        columns weighed 10 times the corners (the old default) the orthogonality's P5 and mean got
-        worse there (P5 0.9883 -> 0.9842); with the defaults every measure gets better."""
+        columns weighed 10 times the corners and no guard the orthogonality's P5 and mean got worse
+        there (P5 0.9883 -> 0.9842); with the defaults every measure gets better."""
         plain, optimised = self.with_and_without_optimizer("modelA4")
         self.all_better(plain, optimised)
 
     def test_bands_orthogonality_optimizer_on_model_a5(self):
         """The same on modelA5 (f3 ends on f1), which the bands mesh since they follow a junction
-        line. With a smoothed |tan| for the columns down to 0.06 degrees (tilt_epsilon 1e-3) the
-        columns' tilt P95 rose there (4.4988 -> 4.5011 degrees): the default 0.05 spreads the
-        straightening, and every measure gets better."""
+        line. Without the guard, a smoothed |tan| for the columns down to 0.06 degrees (tilt_epsilon
+        1e-3) let the columns' tilt P95 rise there (4.4988 -> 4.5011 degrees); the guard bounds
+        every column edge under the 95th percentile by it, and every measure gets better."""
         plain, optimised = self.with_and_without_optimizer("modelA5")
         self.assertGreater(optimised["orthogonality"]["min"], plain["orthogonality"]["min"] + 0.1)
         self.all_better(plain, optimised)
@@ -553,45 +553,41 @@ class FaultBands(unittest.TestCase):
         self.assertLess(optimised["xy_angle_deviation"]["mean"], 10)
         self.assertGreater(optimised["scaled_jacobian.hexahedron"]["min"], 0.2)
 
-    def test_bands_folded_optimizer_never_trades_one_measure_for_another(self):
-        """A folded basin (300 m) with an oblique dipping fault, the paper's placement: there the
-        descent straightens the worst quads beside the fault by bending their neighbours and tilting
-        their columns, so with guard false the orthogonality's 5th percentile falls and the tilt's
-        95th percentile rises (0.9909 -> 0.9906, 0.27 -> 0.67 degrees at 50 x 30). With the guard
-        (the default) no grid measure of the report gets worse than without the optimizer, and the
-        log says how many rounds it undid."""
-        faults = [(5000, 3000, 20, 60, 120)]
-        text = synthetic("OUT", faults, (250, 300, 200, 350), fold=300).replace(
-            "matchers.nearest,    in: { grids: grid.grids }",
-            "matchers.nearest,    in: { grids: grid.grids }, params: { placement: per_horizon }").replace(
-            "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
-            "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }\n"
-            "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }").replace(
-            "write:    { type: writers.vtu,         in: { mesh: fill.mesh }",
-            "quality:  { type: analyzers.quality,   in: { mesh: fill.mesh, grids: orthogonalize.grids } }\n"
-            "  report:   { type: writers.quality,     in: { report: quality.report }, params: { path: REPORT } }\n"
-            "  write:    { type: writers.vtu,         in: { mesh: quality.mesh }")
-        heave = 120 / math.tan(math.radians(60)) * 6000 / math.cos(math.radians(20))
-        runs = {}
-        for name, args in (("without", ["--skip", "orthogonalize"]), ("traded", ["--set", "orthogonalize.guard=false"]),
-                           ("guarded", [])):
-            out, report = self.tmp / f"{name}.vtu", self.tmp / f"{name}.json"
-            r = self.run_text(text.replace("OUT", str(out)).replace("REPORT", str(report)), *args)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            self.check(out, (60e6 - heave) * 1100, 1e-3)
-            quality = {m["name"]: m for m in json.loads(report.read_text())["metrics"]}
-            runs[name] = {"orthogonality": quality["orthogonality"], "column_tilt": quality["column_tilt"], "log": r.stderr}
-        plain, traded, guarded = runs["without"], runs["traded"], runs["guarded"]
-        self.assertLess(traded["orthogonality"]["p5"], plain["orthogonality"]["p5"])
-        self.assertGreater(traded["column_tilt"]["p95"], plain["column_tilt"]["p95"] + 0.2)
-        for quantity in ("min", "p5", "mean"):
-            self.assertGreaterEqual(guarded["orthogonality"][quantity], plain["orthogonality"][quantity], quantity)
-        for quantity in ("mean", "p95"):
-            self.assertLessEqual(guarded["column_tilt"][quantity], plain["column_tilt"][quantity], quantity)
-        undone = re.search(r"rounds undone, (\d+) by the guard", guarded["log"])
-        self.assertIsNotNone(undone, guarded["log"])
-        self.assertGreater(int(undone.group(1)), 0)
-        self.assertIn("(undone: a grid measure got worse)", guarded["log"])
+    def test_bands_folded_optimizer_betters_every_measure(self):
+        """Folded basins (300 m) with the paper's placement, one oblique dipping fault and three
+        faults (issue 5's must-show on synthetic basins): with the guard (the default) the worst
+        quad, the 5th percentile and the mean of orthogonality and the columns' mean and 95th
+        percentile of tilt are all better than without the optimizer. Without it (guard false)
+        the descent trades: it straightens the worst quads beside a fault by bending their
+        neighbours and tilting their columns, and the 5th percentile falls on both."""
+        oblique = [(5000, 3000, 20, 60, 120)]
+        three = [(2500, 3000, 0, 70, 80), (5000, 3000, 180, 90, 50), (7500, 3000, 0, 60, 120)]
+        heave = 120 / math.tan(math.radians(60)) * 6000 / math.cos(math.radians(20))  # across the box
+        volumes = {0: (60e6 - heave) * 1100, 1: synthetic_volume(three, (250, 300, 200, 350))}
+        for case, faults in enumerate((oblique, three)):
+            text = synthetic("OUT", faults, (250, 300, 200, 350), fold=300).replace(
+                "matchers.nearest,    in: { grids: grid.grids }",
+                "matchers.nearest,    in: { grids: grid.grids }, params: { placement: per_horizon }").replace(
+                "assemble: { type: assemblers.columns,  in: { grids: map.grids } }",
+                "orthogonalize: { type: optimizers.orthogonality, in: { grids: map.grids } }\n"
+                "  assemble: { type: assemblers.columns,  in: { grids: orthogonalize.grids } }").replace(
+                "write:    { type: writers.vtu,         in: { mesh: fill.mesh }",
+                "quality:  { type: analyzers.quality,   in: { mesh: fill.mesh, grids: orthogonalize.grids } }\n"
+                "  report:   { type: writers.quality,     in: { report: quality.report }, params: { path: REPORT } }\n"
+                "  write:    { type: writers.vtu,         in: { mesh: quality.mesh }")
+            runs = {}
+            for name, args in (("without", ["--skip", "orthogonalize"]), ("traded", ["--set", "orthogonalize.guard=false"]),
+                               ("guarded", [])):
+                out, report = self.tmp / f"{name}.vtu", self.tmp / f"{name}.json"
+                r = self.run_text(text.replace("OUT", str(out)).replace("REPORT", str(report)), *args)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.check(out, volumes[case], 1e-3)  # the fold's chord error: bilinear faces, curved horizons
+                quality = json.loads(report.read_text())
+                self.assertEqual(quality["scalars"]["inverted_cells"], 0)
+                runs[name] = {m["name"]: m for m in quality["metrics"]}
+            plain, traded, guarded = runs["without"], runs["traded"], runs["guarded"]
+            self.assertLess(traded["orthogonality"]["p5"], plain["orthogonality"]["p5"], faults)
+            FaultBands.all_better(self, plain, guarded)
 
     def test_bands_orthogonality_optimizer_with_shared_placement(self):
         """With placement shared the assembler cuts the cells beside a fault path in ways the

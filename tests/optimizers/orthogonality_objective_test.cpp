@@ -4,6 +4,7 @@
 #include "orthogonality_objective.hpp"
 #include "jittered_grid.hpp"
 
+#include <basinmesh/data/cell_geometry.hpp>
 #include <basinmesh/optim/dual.hpp>
 #include <basinmesh/optim/steepest_descent.hpp>
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace basinmesh::optimization {
 namespace {
@@ -125,6 +127,41 @@ TEST(OrthogonalityObjective, FoldedQuadsAreInadmissible) {
   EXPECT_TRUE(std::isfinite(objective.value(z)));
   z[0] += 25;  // node (1,1) moved 2.5 cells east, past its neighbour
   EXPECT_EQ(objective.value(z), std::numeric_limits<double>::infinity());
+}
+
+TEST(OrthogonalityObjective, QuantileBoundsRefuseAStepPastThemAndHoldWhatItMoves) {
+  // Floors at the 5th percentile and ceilings at the 95th, as the guard sets them: the start is
+  // admissible, a step that bends a quad above the floor below it, or tilts a column under the
+  // ceiling past it, is not; hold() zeroes the gradient of that element's free nodes only.
+  const GridStack grids = two_horizons(8);
+  ObjectiveWeights w;
+  w.orthogonality_floor = 0.5;  // below every quad of the jittered grid
+  w.tilt_ceiling = 89;          // above every column
+  const OrthogonalityObjective objective(grids, interior(grids), w);
+  std::vector<double> z = objective.variables();
+  ASSERT_TRUE(std::isfinite(objective.value(z)));
+  std::vector<double> g(z.size(), 1.0);
+  EXPECT_EQ(objective.hold(z, g), 0u);
+  // The bounds just past node (1,1)'s four quads and its column edge on the top horizon.
+  double worst = 1;
+  for (std::uint32_t j = 0; j < 2; ++j)
+    for (std::uint32_t i = 0; i < 2; ++i)
+      worst = std::min(worst, quad_orthogonality(quad_corners(grids, grids.horizons[0], i, j)));
+  const Vec3 &top = grids.horizons[0].xyz[grids.node(1, 1)], &bottom = grids.horizons[1].xyz[grids.node(1, 1)];
+  const double tilt =
+      std::atan2(std::hypot(top[0] - bottom[0], top[1] - bottom[1]), top[2] - bottom[2]) * 180 / std::numbers::pi;
+  w.orthogonality_floor = worst - 1e-9;
+  w.tilt_ceiling = tilt + 1e-9;
+  const OrthogonalityObjective bounded(grids, interior(grids), w);
+  ASSERT_EQ(objective.nodes()[0].node, grids.node(1, 1));
+  EXPECT_TRUE(std::isfinite(bounded.value(z)));
+  z[0] += 3;  // node (1,1) of the top horizon 0.3 cells east: a quad around it bends, its column tilts
+  z[1] += 3;
+  EXPECT_EQ(bounded.value(z), std::numeric_limits<double>::infinity());
+  EXPECT_GT(bounded.hold(z, g), 0u);
+  EXPECT_EQ(g[0], 0);
+  EXPECT_EQ(g[1], 0);
+  EXPECT_EQ(g.back(), 1.0);  // a node of the lower horizon's far corner: not held
 }
 
 TEST(OrthogonalityObjective, DescentStraightensCornersAndColumnsAndIsThreadIndependent) {

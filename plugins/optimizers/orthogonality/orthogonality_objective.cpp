@@ -110,7 +110,18 @@ OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
   // The floors: no quad's orthogonality below the start's worst (|cos| grows with |theta - 90deg|),
   // no column cell's scaled Jacobian below kCellFloor or its own start; the start's rounding kept in.
   for (auto& quads : quads_)
-    for (Quad& q : quads) q.cos_max = worst_cos + 1e-12;
+    for (Quad& q : quads) {
+      q.cos_max = worst_cos + 1e-12;
+      if (weights.orthogonality_floor <= 0) continue;
+      // orthogonality >= f is every corner within (1 - f) 90 degrees of a right angle: |cos| <= sin.
+      double own = 0;
+      for (int k = 0; k < 4; ++k)
+        own = std::max(
+            own,
+            std::sqrt(corner_term(q.c[k].fixed, q.c[(k + 1) % 4].fixed, q.c[(k + 3) % 4].fixed, 1, 0, false).cos2));
+      const double floor = std::sin((1 - std::min(weights.orthogonality_floor, 1.0)) * std::numbers::pi / 2);
+      if (own <= floor) q.cos_max = std::min(q.cos_max, floor + 1e-12);
+    }
   // Column cells with a free corner.
   for (std::size_t h = 0; h + 1 < nh; ++h)
     for (std::uint32_t j = 0; j + 1 < grids.nj; ++j)
@@ -130,7 +141,7 @@ OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
         cell.floor = std::min(kCellFloor, start - 1e-12);
         cells_[h].push_back(cell);
       }
-  // Column edges with a free end; nodes with several copies (on a fault) have no single column.
+  // Column edges with a free end.
   for (std::size_t h = 0; weights.verticality > 0 && h + 1 < nh; ++h) {
     const HorizonGrid& top = grids.horizons[h];
     const HorizonGrid& bottom = grids.horizons[h + 1];
@@ -138,10 +149,23 @@ OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
       for (std::uint32_t i = 0; i < grids.ni; ++i) {
         const std::size_t v = grids.node(i, j);
         if (var[h][v] < 0 && var[h + 1][v] < 0) continue;
-        if (node_copy_count(grids, top, i, j) != 1 || node_copy_count(grids, bottom, i, j) != 1) continue;
-        const double dz = top.xyz[v][2] - bottom.xyz[v][2];
+        // An end on a fault has several copies: the edge goes to the one on the side of the
+        // node's first sector inside the grid, as grid_quality measures it.
+        const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
+        const Vec3& a = copy_xyz(top, v, node_copy(grids, top, i, j, sector));
+        const Vec3& b = copy_xyz(bottom, v, node_copy(grids, bottom, i, j, sector));
+        const double dz = a[2] - b[2];
         if (!(std::abs(dz) > 1e-9 * h_)) continue;
-        columns_.push_back({{var[h][v], top.xyz[v]}, {var[h + 1][v], bottom.xyz[v]}, 1 / (dz * dz)});
+        const double dx = a[0] - b[0], dy = a[1] - b[1];
+        const double start = (dx * dx + dy * dy) / (dz * dz);
+        const double ceiling = weights.tilt_ceiling < 90
+                                   ? std::pow(std::tan(weights.tilt_ceiling * std::numbers::pi / 180), 2)
+                                   : std::numeric_limits<double>::infinity();
+        auto end = [&](const HorizonGrid& g, std::size_t horizon, const Vec3& at) {
+          return Corner{node_copy_count(grids, g, i, j) == 1 ? var[horizon][v] : -1, at};
+        };
+        columns_.push_back({end(top, h, a), end(bottom, h + 1, b), 1 / (dz * dz),
+                            start <= ceiling ? ceiling * (1 + 1e-12) : std::numeric_limits<double>::infinity()});
       }
   }
 }
@@ -233,13 +257,14 @@ double OrthogonalityObjective::corner_sum(std::size_t horizon, const std::vector
   return sum;
 }
 
-double OrthogonalityObjective::column_sum(const std::vector<double>& z, std::vector<double>* g) const {
+double OrthogonalityObjective::column_sum(const std::vector<double>& z, std::vector<double>* g, bool check) const {
   const double p = weights_.exponent, e2 = weights_.tilt_epsilon * weights_.tilt_epsilon;
   double sum = 0;
   for (const Column& c : columns_) {
     const Vec3 a = at(c.top, z), b = at(c.bottom, z);
     const double dx = a[0] - b[0], dy = a[1] - b[1];
     const double t2 = (dx * dx + dy * dy) * c.inverse_dz2;  // tan^2 of the tilt
+    if (check && !(t2 <= c.max_t2)) return std::numeric_limits<double>::infinity();
     sum += weights_.verticality * shaped(t2, p, e2);
     if (!g) continue;
     // d/dxy of F(t2) = F'(t2) 2 dxy / dz^2, F as for the corners.
@@ -280,7 +305,7 @@ double OrthogonalityObjective::evaluate(const std::vector<double>& z, std::vecto
     if (folds[h]) return std::numeric_limits<double>::infinity();
     sum += sums[h];
   }
-  return sum + column_sum(z, g) + pull_sum(z, g);
+  return sum + column_sum(z, g, true) + pull_sum(z, g);
 }
 
 double OrthogonalityObjective::value(const std::vector<double>& z) const { return evaluate(z, nullptr); }
@@ -292,8 +317,58 @@ double OrthogonalityObjective::gradient(const std::vector<double>& z, std::vecto
 OrthogonalityObjective::Terms OrthogonalityObjective::terms(const std::vector<double>& z) const {
   Terms t;
   for (std::size_t h = 0; h < quads_.size(); ++h) t.corners += corner_sum(h, z, nullptr, false);
-  t.columns = column_sum(z, nullptr);
+  t.columns = column_sum(z, nullptr, false);
   return t;
+}
+
+std::size_t OrthogonalityObjective::hold(const std::vector<double>& z, std::vector<double>& g) const {
+  std::size_t held = 0;
+  bool moved = false;  // whether the element being held still moved
+  auto zero = [&](const Corner& c) {
+    if (c.var < 0) return;
+    double* d = &g[2 * static_cast<std::size_t>(c.var)];
+    moved = moved || d[0] != 0 || d[1] != 0;
+    d[0] = d[1] = 0;
+  };
+  for (std::size_t h = 0; h < quads_.size(); ++h) {
+    for (const Quad& q : quads_[h]) {
+      std::array<Vec3, 4> x{};
+      for (int k = 0; k < 4; ++k) x[k] = at(q.c[k], z);
+      bool past = false;
+      for (int k = 0; k < 4 && !past; ++k) {
+        const int a = (k + 1) % 4, b = (k + 3) % 4;
+        past = !(plan_turn(x[k], x[a], x[b]) > 0) ||
+               !(corner_term(x[k], x[a], x[b], 1, 0, false).cos2 <= q.cos_max * q.cos_max);
+      }
+      if (!past) continue;
+      moved = false;
+      for (const Corner& c : q.c) zero(c);
+      held += moved;
+    }
+    for (const Triangle& t : triangles_[h])
+      if (!(plan_turn(at(t.c[0], z), at(t.c[1], z), at(t.c[2], z)) > 0)) {
+        moved = false;
+        for (const Corner& c : t.c) zero(c);
+        held += moved;
+      }
+    for (const Hexahedron& c : cells_[h])
+      if (!(min_scaled_jacobian(c, z) >= c.floor)) {
+        moved = false;
+        for (const Corner& k : c.c) zero(k);
+        held += moved;
+      }
+  }
+  for (const Column& c : columns_) {
+    const Vec3 a = at(c.top, z), b = at(c.bottom, z);
+    const double dx = a[0] - b[0], dy = a[1] - b[1];
+    if (!((dx * dx + dy * dy) * c.inverse_dz2 <= c.max_t2)) {
+      moved = false;
+      zero(c.top);
+      zero(c.bottom);
+      held += moved;
+    }
+  }
+  return held;
 }
 
 }  // namespace basinmesh::optimization

@@ -15,8 +15,10 @@
 // grid that analyzers.quality measures. J is +infinity where a quad, or a triangle of a quad a
 // fault cuts along its diagonal, would fold in plan, where a quad's orthogonality would fall below
 // the worst at the start (the sum may fall by trading one corner for many; the worst quad may not
-// get worse), or where a column cell between two whole quads (the hexahedra assemblers.columns
-// builds) would have a scaled Jacobian below kCellFloor, or below its own if it started lower.
+// get worse) or below its quantile floor, where a column edge would tilt past its ceiling, or
+// where a column cell between two whole quads (the hexahedra assemblers.columns builds) would
+// have a scaled Jacobian below kCellFloor, or below its own if it started lower. hold() names
+// the elements a step puts past those bounds, for steepest_descent.hpp's active set.
 // (A floor the descent pushes against stops it: the optimizer holds the quads near the worst, and
 // cells get the bound rather than the worst cell's.)
 //
@@ -51,6 +53,12 @@ struct ObjectiveWeights {
   // quad's corner deviations from 90 degrees sum to zero, so the sum of their |cos| is the same
   // whether two corners bear the error or all four: orthogonality, the worst corner, is not.)
   bool per_quad = false;
+  // Quantile bounds: a whole quad whose orthogonality starts above orthogonality_floor may not
+  // fall below it, a column edge whose tilt starts below tilt_ceiling (degrees) may not rise past
+  // it; those beyond keep only the other bounds. With the start's 5th and 95th percentiles, no
+  // element crosses them the wrong way.
+  double orthogonality_floor = 0;
+  double tilt_ceiling = 90;
 };
 
 class OrthogonalityObjective {
@@ -79,6 +87,11 @@ class OrthogonalityObjective {
   [[nodiscard]] double value(const std::vector<double>& z) const;
   double gradient(const std::vector<double>& z, std::vector<double>& g) const;
   [[nodiscard]] Terms terms(const std::vector<double>& z) const;  // the two quality sums at z
+  // The descent's active set (steepest_descent.hpp): every element that z puts past a bound (a
+  // quad or a cut quad's triangle folded in plan, a quad bent past its floor, a column cell under
+  // its floor, a column edge past its ceiling) has its free nodes' components of g zeroed; returns
+  // how many elements.
+  std::size_t hold(const std::vector<double>& z, std::vector<double>& g) const;
 
  private:
   struct Corner {
@@ -87,7 +100,7 @@ class OrthogonalityObjective {
   };
   struct Quad {
     std::array<Corner, 4> c;  // counter-clockwise
-    double cos_max = 1;       // |cos| of every corner stays below: the start's worst
+    double cos_max = 1;       // |cos| of every corner stays below: the start's worst, or a quantile floor's
   };
   struct Triangle {
     std::array<Corner, 3> c;
@@ -95,6 +108,7 @@ class OrthogonalityObjective {
   struct Column {
     Corner top, bottom;
     double inverse_dz2;  // 1 / dz^2, dz frozen at the start
+    double max_t2;       // tan^2 of the tilt stays below
   };
   struct Hexahedron {
     std::array<Corner, 8> c;  // VTK order: column_cell's
@@ -107,7 +121,8 @@ class OrthogonalityObjective {
   // Horizon h's corner sum, and with g its gradient added (h's variables only); with check,
   // +infinity where a quad folds in plan or bends past its floor.
   double corner_sum(std::size_t horizon, const std::vector<double>& z, std::vector<double>* g, bool check) const;
-  double column_sum(const std::vector<double>& z, std::vector<double>* g) const;
+  // With check, +infinity where a column edge tilts past its ceiling.
+  double column_sum(const std::vector<double>& z, std::vector<double>* g, bool check) const;
   double pull_sum(const std::vector<double>& z, std::vector<double>* g) const;
   // Sums every part; +infinity if a horizon folds.
   double evaluate(const std::vector<double>& z, std::vector<double>* g) const;

@@ -30,12 +30,19 @@ double tilt_degrees(const Vec3& a, const Vec3& b) {
 // The grid measures analyzers.quality reports that the guard keeps from getting worse.
 struct Measures {
   double orthogonality_min, orthogonality_p5, orthogonality_mean, tilt_mean, tilt_p95;
+  std::size_t quads, edges;
+  std::int64_t below = 0, past = 0;  // quads below, edges above, the `than` measures' P5 and P95
 };
-Measures measures(const GridStack& grids) {
+Measures measures(const GridStack& grids, const Measures* than = nullptr) {
   const GridQuality q = grid_quality(grids);
   const MetricSummary o = QualityReport::summarize(q.orthogonality, 0, 1, 1);
   const MetricSummary t = QualityReport::summarize(q.column_tilt, 0, 90, 1);
-  return {o.min, o.p5, o.mean, t.mean, t.p95};
+  Measures m{o.min, o.p5, o.mean, t.mean, t.p95, o.count, t.count};
+  const Measures& bounds = than ? *than : m;
+  m.below = std::count_if(q.orthogonality.begin(), q.orthogonality.end(),
+                          [&](double x) { return x < bounds.orthogonality_p5; });
+  m.past = std::count_if(q.column_tilt.begin(), q.column_tilt.end(), [&](double x) { return x > bounds.tilt_p95; });
+  return m;
 }
 bool no_worse(const Measures& a, const Measures& than) {
   return a.orthogonality_min >= than.orthogonality_min && a.orthogonality_p5 >= than.orthogonality_p5 &&
@@ -124,7 +131,8 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
                                [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
   OrthogonalityObjective objective(out, free,
                                    {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness,
-                                    settings.threads, settings.tilt_epsilon, settings.per_quad});
+                                    settings.threads, settings.tilt_epsilon, settings.per_quad,
+                                    settings.guard ? input.orthogonality_p5 : 0, settings.guard ? input.tilt_p95 : 90});
   const auto& nodes = objective.nodes();
   report.free = nodes.size();
   if (nodes.empty()) return;
@@ -206,6 +214,7 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
     const optim::DescentResult d = optim::steepest_descent(objective, z, rho, descent);
     report.iterations += static_cast<std::size_t>(d.iterations);
     report.halvings += static_cast<std::size_t>(d.halvings);
+    report.holds += static_cast<std::size_t>(d.holds);
     if (d.iterations == 0) break;
     rho = d.step;
     const std::size_t kept = land(z, true);
@@ -245,7 +254,19 @@ GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySett
   if (settings.lift) {
     std::vector<std::vector<std::uint8_t>> movable;
     for (const HorizonGrid& g : out.horizons) movable.push_back(movable_nodes(out, g, settings));
-    lift_worst_quads(out, movable, kHeldMargin, plans, report.lift);
+    LiftBounds bounds;
+    if (settings.guard) {
+      // What the descent gained on the input, less one element of each quantile's count (what it
+      // bettered stays better) and a margin of the means' for rounding, the lift may spend.
+      const Measures now = measures(out, &input);
+      bounds = {input.orthogonality_p5,
+                input.tilt_p95,
+                std::max<std::int64_t>(0, input.below - now.below - 1),
+                std::max<std::int64_t>(0, input.past - now.past - 1),
+                0.999 * (now.orthogonality_mean - input.orthogonality_mean) * static_cast<double>(now.quads),
+                0.999 * (input.tilt_mean - now.tilt_mean) * static_cast<double>(now.edges)};
+    }
+    lift_worst_quads(out, movable, kHeldMargin, plans, report.lift, bounds);
     if (settings.guard && !no_worse(measures(out), input)) {  // it tilted columns, or bent other quads
       for (auto m = report.lift.moved.rbegin(); m != report.lift.moved.rend(); ++m) {
         out.horizons[m->horizon].xyz[m->node] = m->xyz;

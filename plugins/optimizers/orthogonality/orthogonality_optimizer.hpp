@@ -10,13 +10,21 @@
 // or is folded in plan, is undone. The stack that comes out is never worse than the one that
 // went in, by the objective, and never folded. Then, with `lift`, the quads it held are lifted
 // one corner at a time (worst_quads.hpp): the descent's sum cannot raise the minimum.
-// With `guard`, the result is also never worse by the grid measures analyzers.quality reports
-// (orthogonality's worst quad, 5th percentile and mean; column tilt's mean and 95th percentile):
-// the last round that keeps all five at least as good as the input is the one kept, and a lift
-// that does not is undone. A lower sum is not enough: beside a dipping fault with the paper's
-// placement the descent straightens the worst quads by bending their neighbours and tilting their
-// columns (on a folded synthetic basin the 5th percentile falls and the tilt's 95th rises), and
-// the user asked for every measure better, not for a trade.
+// With `guard` (the default) the result is also never worse by the grid measures
+// analyzers.quality reports (orthogonality's worst quad, 5th percentile and mean; column tilt's
+// mean and 95th percentile), and the descent is steered not to trade them. A lower sum is not
+// enough: beside a dipping fault with the paper's placement the plain descent straightens the
+// worst quads by bending their neighbours and tilting their columns, and on a folded synthetic
+// basin the 5th percentile falls and the tilt's 95th rises. So, with the guard:
+//  - the objective bounds the quantiles: a quad above the input's 5th percentile may not fall
+//    below it, a column edge under its 95th may not rise past it;
+//  - the descent is an active-set one (steepest_descent.hpp's hold): an element at its bound is
+//    held and the rest moves on, instead of every step shrinking until the descent stops;
+//  - the lift spends only what the descent gained: as many quads below the 5th percentile,
+//    edges past the 95th, and orthogonality and tilt sums as the descent took off, less a margin;
+//  - the last round whose five measures are all at least the input's is the one kept, and a lift
+//    that leaves one worse is undone (the bounds see heights linearised, the measures the landed
+//    stack).
 //
 // Why not only a Laplacian: harmonic smoothing spreads the distortion a matched fault node or an
 // aligned border node makes, and on modelA2 lowers the mean orthogonality (0.986 -> 0.984 with
@@ -31,7 +39,7 @@ struct OrthogonalitySettings {
   double exponent = 0.5;              // of F (see the objective): with epsilon, a smoothed |.|
   double epsilon = 1e-3;              // of F for the corners
   bool per_quad = false;              // F of each quad's sum of cos^2, not the sum of each corner's F
-  double tilt_epsilon = 0.05;         // of F for the columns
+  double tilt_epsilon = 0.015;        // of F for the columns
   double verticality = 2;             // weight of the columns' F(tan^2 tilt) against the corners' F(cos^2)
   double stiffness = 1e-3;            // the pull towards the start, per squared mean edge length
   bool free_fault_neighbours = true;  // the nodes beside a fault path move too
@@ -41,7 +49,7 @@ struct OrthogonalitySettings {
   int rounds = 3;                     // landings on the horizons
   int max_iterations = 30;            // descent steps per round
   bool lift = true;                   // then the quads the descent held lifted (worst_quads.hpp)
-  bool guard = true;                  // a round or the lift that worsens a grid measure is undone
+  bool guard = true;                  // the grid measures bound the descent and the lift (above)
   int threads = 1;                    // horizons in parallel; the result does not depend on it
 };
 
@@ -49,6 +57,7 @@ struct OrthogonalityReport {
   std::size_t free = 0;                          // nodes that may move, over all horizons
   std::size_t iterations = 0;                    // accepted descent steps
   std::size_t halvings = 0;                      // Armijo step halvings
+  std::size_t holds = 0;                         // elements held at their bounds (the active set)
   std::size_t kept = 0;                          // landings refused (off the node's block): the node stayed
   std::size_t undone = 0;                        // rounds undone (worse, or folded)
   std::size_t guarded = 0;                       // last rounds undone by the guard

@@ -30,11 +30,11 @@ class OrthogonalityOptimizer final : public Stage {
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors moved")
         .param<double>("verticality", 2.0,
-                       "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2): with tilt_epsilon 0.05 "
-                       "(the defaults) it betters, on modelA2, modelA4 and modelA5 with placement per_horizon, the "
-                       "worst quad, the 5th percentile and the mean of orthogonality and the columns' mean and 95th "
-                       "percentile of tilt; more straightens the columns further at the corners' expense (on "
-                       "modelA5, 4 lowers the orthogonality's 5th percentile)")
+                       "weight of the columns' F(tan^2 tilt) against the corners' F(cos^2): with tilt_epsilon 0.015 "
+                       "and the guard (the defaults) it betters, on modelA2, modelA4, modelA5 and folded synthetic "
+                       "basins with placement per_horizon, the worst quad, the 5th percentile and the mean of "
+                       "orthogonality and the columns' mean and 95th percentile of tilt; more straightens the "
+                       "columns further at the corners' expense")
         .range(0, 1e6)
         .param<double>("stiffness", 1e-3, "pull towards the start, per squared mean edge length")
         .range(0, 1e6)
@@ -51,10 +51,10 @@ class OrthogonalityOptimizer final : public Stage {
                             "four corners' cos^2 summed, a smoothed norm per quad that its worst corner (what "
                             "orthogonality measures) follows")
         .choices({"each", "quad"})
-        .param<double>("tilt_epsilon", 0.05,
-                       "of the columns' F: where the smoothed |x| turns quadratic (a tangent; 0.05 is 2.9 degrees): "
-                       "a smoothed |tan| would straighten most columns fully and let a few lean further (on modelA5 "
-                       "with 1e-3 the tilt's 95th percentile rose), squares below it spread the straightening")
+        .param<double>("tilt_epsilon", 0.015,
+                       "of the columns' F: where the smoothed |x| turns quadratic (a tangent; 0.015 is 0.86 degrees): "
+                       "above it F follows the tilt itself, whose mean the guard keeps from rising (the 95th "
+                       "percentile it bounds directly); squares below it spread the straightening")
         .range(0, 1)
         .param<std::string>("fault_neighbours", "auto",
                             "the nodes beside a fault path: free (they straighten the quads a matched node bent), "
@@ -79,9 +79,12 @@ class OrthogonalityOptimizer final : public Stage {
                      "tenth of the way from the worst to 1) moves to where the quads around it are best, their "
                      "worst first: the descent's sum cannot raise the minimum")
         .param<bool>("guard", true,
-                     "a round of the descent, or the lift, that makes a grid measure analyzers.quality reports worse "
-                     "(orthogonality's worst quad, 5th percentile or mean; column tilt's mean or 95th percentile) "
-                     "is undone: the optimizer then never trades one of them for the others");
+                     "the grid measures analyzers.quality reports (orthogonality's worst quad, 5th percentile and "
+                     "mean; column tilt's mean and 95th percentile) never get worse: no quad above the input's 5th "
+                     "percentile may fall below it nor a column edge under its 95th rise past it (an element at its "
+                     "bound is held, the rest moves on), the lift spends only what the descent gained, and the last "
+                     "round, or a lift, that leaves a measure worse is undone. false: the plain descent, which "
+                     "trades them beside dipping faults");
   }
 
   void run(RunContext& ctx) override {
@@ -110,9 +113,9 @@ class OrthogonalityOptimizer final : public Stage {
     std::snprintf(sums, sizeof sums, "sum of corner terms %.6g -> %.6g, of column terms %.6g -> %.6g",
                   report.corners_before, report.corners_after, report.columns_before, report.columns_after);
     ctx.info(std::to_string(report.free) + " free nodes, " + sums + " (" + std::to_string(report.iterations) +
-             " steps, " + std::to_string(report.halvings) + " step halvings, " + std::to_string(report.undone) +
-             " rounds undone, " + std::to_string(report.guarded) + " by the guard, " + std::to_string(report.kept) +
-             " landings refused)");
+             " steps, " + std::to_string(report.halvings) + " step halvings, " + std::to_string(report.holds) +
+             " elements held at their bounds, " + std::to_string(report.undone) + " rounds undone, " +
+             std::to_string(report.guarded) + " by the guard, " + std::to_string(report.kept) + " landings refused)");
     if (settings.lift) {
       char lift[200];
       std::snprintf(lift, sizeof lift, "%zu worst quads lifted in %zu node moves: worst orthogonality %.4f -> %.4f%s",

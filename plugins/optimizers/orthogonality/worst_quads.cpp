@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
+#include <tuple>
 
 namespace basinmesh::optimization {
 namespace {
@@ -21,7 +23,8 @@ constexpr double kMeanWeight = 3;
 
 // The whole quads with corner (i,j): their worst orthogonality and their mean.
 struct Around {
-  double worst = 2, mean = 1;
+  double worst = 2, mean = 1, sum = 0;
+  int below = 0;  // quads under the bounds' orthogonality floor
   // Lifted: the worst no lower and the score higher. The mean is in the score so that a move
   // trades little of the neighbours' quality for the worst's (max-min alone took modelA2's P5 from
   // 0.9966 to 0.9954 and its mean from 0.9874 to 0.9869; with 3 x the mean, 0.9962 and 0.9875).
@@ -31,7 +34,8 @@ struct Around {
 
 // Around (i,j), or nothing when a quad or a triangle of a quad a fault cuts along its diagonal,
 // with that corner, is folded in plan.
-std::optional<Around> around(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j) {
+std::optional<Around> around(const GridStack& grids, const HorizonGrid& g, std::uint32_t i, std::uint32_t j,
+                             double floor) {
   Around out;
   double sum = 0;
   int n = 0;
@@ -55,11 +59,13 @@ std::optional<Around> around(const GridStack& grids, const HorizonGrid& g, std::
       for (int k = 0; k < 4; ++k)
         if (!(plan_turn(p[k], p[(k + 1) % 4], p[(k + 3) % 4]) > 0)) return std::nullopt;
       const double q = quad_orthogonality(p);
+      out.below += q < floor;
       out.worst = std::min(out.worst, q);
       sum += q;
       ++n;
     }
   if (n) out.mean = sum / n;
+  out.sum = sum;
   return out;
 }
 
@@ -77,6 +83,31 @@ std::vector<double> cells_around(const GridStack& grids, std::size_t h, std::uin
   return out;
 }
 
+// Node (i,j)'s column edges up and down, as grid_quality measures them (the other end's copy on
+// the side of the node's first sector inside the grid): how many tilt more than `ceiling`
+// degrees, and the sum of their tilts in degrees.
+struct Tilts {
+  int past = 0;
+  double sum = 0;
+};
+Tilts column_tilts(const GridStack& grids, std::size_t h, std::uint32_t i, std::uint32_t j, double ceiling) {
+  const HorizonGrid& g = grids.horizons[h];
+  const std::size_t v = grids.node(i, j);
+  const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
+  Tilts out;
+  for (const std::size_t other : {h - 1, h + 1}) {
+    if (other >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
+    const HorizonGrid& o = grids.horizons[other];
+    const Vec3& a = copy_xyz(g, v, node_copy(grids, g, i, j, sector));
+    const Vec3& b = copy_xyz(o, v, node_copy(grids, o, i, j, sector));
+    const double tilt =
+        std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
+    out.past += tilt > ceiling;
+    out.sum += tilt;
+  }
+  return out;
+}
+
 double stack_worst(const GridStack& grids) {
   double worst = 1;
   for (const HorizonGrid& g : grids.horizons) {
@@ -89,20 +120,23 @@ double stack_worst(const GridStack& grids) {
 // Node (i,j) of horizon h moved by compass search to where the quads around it are best (Around);
 // returns the steps taken.
 std::size_t lift_node(GridStack& grids, std::size_t h, std::uint32_t i, std::uint32_t j,
-                      const smoothing::HorizonPlan& plan) {
+                      const smoothing::HorizonPlan& plan, LiftBounds& bounds) {
   HorizonGrid& g = grids.horizons[h];
   const std::size_t v = grids.node(i, j);
-  const auto start = around(grids, g, i, j);
+  const auto start = around(grids, g, i, j, bounds.orthogonality_floor);
   if (!start) return 0;  // folded already: the assembler's checks say so
   Around best = *start;
   std::vector<double> floors = cells_around(grids, h, i, j);
   for (double& f : floors)  // a cell the assembler does not build as a hexahedron has no floor
     f = f > 0 ? std::min(OrthogonalityObjective::kCellFloor, f - 1e-12) : -std::numeric_limits<double>::infinity();
-  auto cells_kept = [&] {
-    const auto now = cells_around(grids, h, i, j);
-    for (std::size_t k = 0; k < now.size(); ++k)
-      if (!(now[k] >= floors[k])) return false;
-    return true;
+  const Tilts tilts = column_tilts(grids, h, i, j, bounds.tilt_ceiling);
+  auto kept = [&](const Around& now) {  // the cells' floors and the bounds
+    const auto cells = cells_around(grids, h, i, j);
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (!(cells[k] >= floors[k])) return false;
+    const Tilts t = column_tilts(grids, h, i, j, bounds.tilt_ceiling);
+    return now.below - start->below <= bounds.below_slack && t.past - tilts.past <= bounds.past_slack &&
+           start->sum - now.sum <= bounds.orthogonality_slack && t.sum - tilts.sum <= bounds.tilt_slack;
   };
   double length = 0;
   int edges = 0;
@@ -130,7 +164,8 @@ std::size_t lift_node(GridStack& grids, std::size_t h, std::uint32_t i, std::uin
         if (!landing) continue;
         g.xyz[v] = landing->xyz;
         g.uv[v] = landing->uv;
-        if (const auto a = around(grids, g, i, j); a && a->better_than(chosen_around) && cells_kept()) {
+        if (const auto a = around(grids, g, i, j, bounds.orthogonality_floor);
+            a && a->better_than(chosen_around) && kept(*a)) {
           chosen_around = *a;
           chosen = landing;
         }
@@ -143,6 +178,11 @@ std::size_t lift_node(GridStack& grids, std::size_t h, std::uint32_t i, std::uin
       best = chosen_around;
       ++steps;
     }
+  const Tilts now = column_tilts(grids, h, i, j, bounds.tilt_ceiling);
+  bounds.below_slack -= best.below - start->below;
+  bounds.past_slack -= now.past - tilts.past;
+  bounds.orthogonality_slack -= start->sum - best.sum;
+  bounds.tilt_slack -= now.sum - tilts.sum;
   return steps;
 }
 
@@ -160,29 +200,30 @@ std::vector<double> whole_quad_orthogonality(const GridStack& grids, const Horiz
 }
 
 void lift_worst_quads(GridStack& grids, const std::vector<std::vector<std::uint8_t>>& movable, double margin,
-                      std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, LiftReport& report) {
+                      std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, LiftReport& report,
+                      LiftBounds bounds) {
   report.worst_before = report.worst_after = stack_worst(grids);
   const double below = report.worst_before + margin * (1 - report.worst_before);
   for (int sweep = 0; sweep < kSweeps; ++sweep) {
     const std::size_t moves = report.moves;
+    std::vector<std::tuple<double, std::size_t, std::size_t>> low;  // (orthogonality, horizon, quad), worst first
     for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
       const auto quality = whole_quad_orthogonality(grids, grids.horizons[h]);
-      std::vector<std::pair<double, std::size_t>> low;  // (orthogonality, quad), worst first
       for (std::size_t q = 0; q < quality.size(); ++q)
-        if (quality[q] < below) low.emplace_back(quality[q], q);
-      std::sort(low.begin(), low.end());
-      if (sweep == 0) report.quads += low.size();
-      if (!low.empty() && !plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);
-      for (const auto& [q, quad] : low) {
-        const auto qi = static_cast<std::uint32_t>(quad % grids.ni), qj = static_cast<std::uint32_t>(quad / grids.ni);
-        for (const CornerAt& c : kWhole) {
-          const std::size_t v = grids.node(qi + c.di, qj + c.dj);
-          if (!movable[h][v]) continue;
-          const MovedNode was{h, v, grids.horizons[h].xyz[v], grids.horizons[h].uv[v]};
-          const std::size_t steps = lift_node(grids, h, qi + c.di, qj + c.dj, *plans[h]);
-          report.moves += steps;
-          if (steps) report.moved.push_back(was);
-        }
+        if (quality[q] < below) low.emplace_back(quality[q], h, q);
+    }
+    std::sort(low.begin(), low.end());
+    if (sweep == 0) report.quads += low.size();
+    for (const auto& [q, h, quad] : low) {
+      if (!plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(grids.unfolded->horizons[h]);
+      const auto qi = static_cast<std::uint32_t>(quad % grids.ni), qj = static_cast<std::uint32_t>(quad / grids.ni);
+      for (const CornerAt& c : kWhole) {
+        const std::size_t v = grids.node(qi + c.di, qj + c.dj);
+        if (!movable[h][v]) continue;
+        const MovedNode was{h, v, grids.horizons[h].xyz[v], grids.horizons[h].uv[v]};
+        const std::size_t steps = lift_node(grids, h, qi + c.di, qj + c.dj, *plans[h], bounds);
+        report.moves += steps;
+        if (steps) report.moved.push_back(was);
       }
     }
     if (report.moves == moves) break;
