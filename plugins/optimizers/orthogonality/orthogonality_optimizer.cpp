@@ -117,7 +117,7 @@ std::vector<std::uint8_t> free_nodes(const GridStack& grids, std::size_t h, cons
 }
 
 // The descent of the header on `out`, in rounds.
-void descend(GridStack& out, const OrthogonalitySettings& settings, const Measures& input,
+void descend(GridStack& out, const OrthogonalitySettings& settings, const Measures& input, bool bounded,
              std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, OrthogonalityReport& report) {
   const std::size_t nh = out.horizons.size();
   std::vector<std::vector<double>> quality(nh);
@@ -129,10 +129,10 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
   std::vector<std::vector<std::uint8_t>> free(nh);
   smoothing::parallel_horizons(nh, settings.threads,
                                [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
-  OrthogonalityObjective objective(out, free,
-                                   {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness,
-                                    settings.threads, settings.tilt_epsilon, settings.per_quad,
-                                    settings.guard ? input.orthogonality_p5 : 0, settings.guard ? input.tilt_p95 : 90});
+  OrthogonalityObjective objective(
+      out, free,
+      {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness, settings.threads,
+       settings.tilt_epsilon, settings.per_quad, bounded ? input.orthogonality_p5 : 0, bounded ? input.tilt_p95 : 90});
   const auto& nodes = objective.nodes();
   report.free = nodes.size();
   if (nodes.empty()) return;
@@ -243,39 +243,63 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
   report.columns_after = after.columns;
 }
 
+// The descent, then the lift, from `grids`; with the guard the input's measures pick the round and
+// undo a lift that leaves one worse, and with `bounded` the quantile bounds steer both.
+GridStack optimize(const GridStack& grids, const OrthogonalitySettings& settings, const Measures& input, bool bounded,
+                   OrthogonalityReport& report) {
+  GridStack out = grids;
+  std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(out.horizons.size());
+  descend(out, settings, input, bounded, plans, report);
+  if (!settings.lift) return out;
+  std::vector<std::vector<std::uint8_t>> movable;
+  for (const HorizonGrid& g : out.horizons) movable.push_back(movable_nodes(out, g, settings));
+  LiftBounds bounds;
+  if (bounded) {
+    // What the descent gained on the input, less one element of each quantile's count (what it
+    // bettered stays better) and a margin of the means' for rounding, the lift may spend.
+    const Measures now = measures(out, &input);
+    bounds = {input.orthogonality_p5,
+              input.tilt_p95,
+              std::max<std::int64_t>(0, input.below - now.below - 1),
+              std::max<std::int64_t>(0, input.past - now.past - 1),
+              0.999 * (now.orthogonality_mean - input.orthogonality_mean) * static_cast<double>(now.quads),
+              0.999 * (input.tilt_mean - now.tilt_mean) * static_cast<double>(now.edges)};
+  }
+  lift_worst_quads(out, movable, kHeldMargin, plans, report.lift, bounds);
+  if (settings.guard && !no_worse(measures(out), input)) {  // it tilted columns, or bent other quads
+    for (auto m = report.lift.moved.rbegin(); m != report.lift.moved.rend(); ++m) {
+      out.horizons[m->horizon].xyz[m->node] = m->xyz;
+      out.horizons[m->horizon].uv[m->node] = m->uv;
+    }
+    report.lift.undone = true;
+  }
+  return out;
+}
+
+// How many of the five measures are strictly better than the input's.
+int bettered(const Measures& m, const Measures& input) {
+  return (m.orthogonality_min > input.orthogonality_min) + (m.orthogonality_p5 > input.orthogonality_p5) +
+         (m.orthogonality_mean > input.orthogonality_mean) + (m.tilt_mean < input.tilt_mean) +
+         (m.tilt_p95 < input.tilt_p95);
+}
+
 }  // namespace
 
 GridStack optimize_orthogonality(const GridStack& grids, const OrthogonalitySettings& settings,
                                  OrthogonalityReport& report) {
-  GridStack out = grids;
-  std::vector<std::unique_ptr<smoothing::HorizonPlan>> plans(out.horizons.size());
-  const Measures input = settings.guard ? measures(out) : Measures{};
-  descend(out, settings, input, plans, report);
-  if (settings.lift) {
-    std::vector<std::vector<std::uint8_t>> movable;
-    for (const HorizonGrid& g : out.horizons) movable.push_back(movable_nodes(out, g, settings));
-    LiftBounds bounds;
-    if (settings.guard) {
-      // What the descent gained on the input, less one element of each quantile's count (what it
-      // bettered stays better) and a margin of the means' for rounding, the lift may spend.
-      const Measures now = measures(out, &input);
-      bounds = {input.orthogonality_p5,
-                input.tilt_p95,
-                std::max<std::int64_t>(0, input.below - now.below - 1),
-                std::max<std::int64_t>(0, input.past - now.past - 1),
-                0.999 * (now.orthogonality_mean - input.orthogonality_mean) * static_cast<double>(now.quads),
-                0.999 * (input.tilt_mean - now.tilt_mean) * static_cast<double>(now.edges)};
-    }
-    lift_worst_quads(out, movable, kHeldMargin, plans, report.lift, bounds);
-    if (settings.guard && !no_worse(measures(out), input)) {  // it tilted columns, or bent other quads
-      for (auto m = report.lift.moved.rbegin(); m != report.lift.moved.rend(); ++m) {
-        out.horizons[m->horizon].xyz[m->node] = m->xyz;
-        out.horizons[m->horizon].uv[m->node] = m->uv;
-      }
-      report.lift.undone = true;
-    }
-  }
-  return out;
+  if (!settings.guard) return optimize(grids, settings, Measures{}, false, report);
+  // The plain descent gains most where it trades nothing; where it would trade, the bounded one
+  // (whose bounds also hold back what it gains) is kept if it betters more of the measures.
+  const Measures input = measures(grids);
+  GridStack out = optimize(grids, settings, input, false, report);
+  const int plain = bettered(measures(out), input);
+  if (plain == 5) return out;
+  OrthogonalityReport bounded_report;
+  bounded_report.bounded = true;
+  GridStack bounded = optimize(grids, settings, input, true, bounded_report);
+  if (bettered(measures(bounded), input) <= plain) return out;
+  report = std::move(bounded_report);
+  return bounded;
 }
 
 }  // namespace basinmesh::optimization

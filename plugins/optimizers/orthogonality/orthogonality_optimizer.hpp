@@ -15,7 +15,9 @@
 // mean and 95th percentile), and the descent is steered not to trade them. A lower sum is not
 // enough: beside a dipping fault with the paper's placement the plain descent straightens the
 // worst quads by bending their neighbours and tilting their columns, and on a folded synthetic
-// basin the 5th percentile falls and the tilt's 95th rises. So, with the guard:
+// basin the 5th percentile falls and the tilt's 95th rises. So, with the guard, the plain descent
+// is kept when it betters all five measures; otherwise a second one, bounded, runs from the input
+// and is kept if it betters more of them:
 //  - the objective bounds the quantiles: a quad above the input's 5th percentile may not fall
 //    below it, a column edge under its 95th may not rise past it;
 //  - the descent is an active-set one (steepest_descent.hpp's hold): an element at its bound is
@@ -61,6 +63,7 @@ struct OrthogonalityReport {
   std::size_t kept = 0;                          // landings refused (off the node's block): the node stayed
   std::size_t undone = 0;                        // rounds undone (worse, or folded)
   std::size_t guarded = 0;                       // last rounds undone by the guard
+  bool bounded = false;                          // the guard kept the descent its quantile bounds steered
   double corners_before = 0, corners_after = 0;  // sum of the corner terms the free nodes touch
   double columns_before = 0, columns_after = 0;  // sum of the column terms over their column edges
   LiftReport lift;                               // the worst quads lifted after the descent

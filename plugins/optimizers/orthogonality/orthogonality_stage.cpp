@@ -115,7 +115,8 @@ class OrthogonalityOptimizer final : public Stage {
     ctx.info(std::to_string(report.free) + " free nodes, " + sums + " (" + std::to_string(report.iterations) +
              " steps, " + std::to_string(report.halvings) + " step halvings, " + std::to_string(report.holds) +
              " elements held at their bounds, " + std::to_string(report.undone) + " rounds undone, " +
-             std::to_string(report.guarded) + " by the guard, " + std::to_string(report.kept) + " landings refused)");
+             std::to_string(report.guarded) + " by the guard, " + std::to_string(report.kept) + " landings refused" +
+             (report.bounded ? "; the descent bounded by the input's quantiles: the plain one traded" : "") + ")");
     if (settings.lift) {
       char lift[200];
       std::snprintf(lift, sizeof lift, "%zu worst quads lifted in %zu node moves: worst orthogonality %.4f -> %.4f%s",
