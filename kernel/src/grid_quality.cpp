@@ -17,6 +17,18 @@ double angle_deviation(const Vec2& o, const Vec2& a, const Vec2& b) {
 
 }  // namespace
 
+std::array<Vec3, 2> column_edge(const GridStack& grids, const HorizonGrid& top, const HorizonGrid& bottom,
+                                std::uint32_t i, std::uint32_t j) {
+  const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
+  const std::size_t n = grids.node(i, j);
+  return {copy_xyz(top, n, node_copy(grids, top, i, j, sector)),
+          copy_xyz(bottom, n, node_copy(grids, bottom, i, j, sector))};
+}
+
+double tilt_degrees(const Vec3& a, const Vec3& b) {
+  return std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * kDegree;
+}
+
 GridQuality grid_quality(const GridStack& grids) {
   GridQuality q;
   for (const auto& g : grids.horizons) {
@@ -40,12 +52,8 @@ GridQuality grid_quality(const GridStack& grids) {
     if (top.xyz.empty() || bottom.xyz.empty()) continue;
     for (std::uint32_t j = 0; j < grids.nj; ++j)
       for (std::uint32_t i = 0; i < grids.ni; ++i) {
-        // One column edge per node, on the side of its first sector inside the grid.
-        const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
-        const std::size_t n = grids.node(i, j);
-        const Vec3& a = copy_xyz(top, n, node_copy(grids, top, i, j, sector));
-        const Vec3& b = copy_xyz(bottom, n, node_copy(grids, bottom, i, j, sector));
-        q.column_tilt.push_back(std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * kDegree);
+        const auto [a, b] = column_edge(grids, top, bottom, i, j);
+        q.column_tilt.push_back(tilt_degrees(a, b));
       }
   }
   return q;

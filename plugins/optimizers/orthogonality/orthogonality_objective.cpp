@@ -4,6 +4,7 @@
 #include "quad_pieces.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
+#include <basinmesh/data/grid_quality.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -151,9 +152,7 @@ OrthogonalityObjective::OrthogonalityObjective(const GridStack& grids,
         if (var[h][v] < 0 && var[h + 1][v] < 0) continue;
         // An end on a fault has several copies: the edge goes to the one on the side of the
         // node's first sector inside the grid, as grid_quality measures it.
-        const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
-        const Vec3& a = copy_xyz(top, v, node_copy(grids, top, i, j, sector));
-        const Vec3& b = copy_xyz(bottom, v, node_copy(grids, bottom, i, j, sector));
+        const auto [a, b] = column_edge(grids, top, bottom, i, j);
         const double dz = a[2] - b[2];
         if (!(std::abs(dz) > 1e-9 * h_)) continue;
         const double dx = a[0] - b[0], dy = a[1] - b[1];

@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 namespace basinmesh::optimization {
 namespace {
@@ -22,10 +21,6 @@ namespace {
 // corners where they are.
 constexpr double kHeldMargin = 0.1;
 constexpr double kHeldCell = 0.05;
-
-double tilt_degrees(const Vec3& a, const Vec3& b) {
-  return std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
-}
 
 // The grid measures analyzers.quality reports that the guard keeps from getting worse.
 struct Measures {
@@ -207,7 +202,7 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
     z = state.z;
   };
   // The guard's choice: the last round whose stack no grid measure finds worse than the input.
-  State chosen = save();
+  State chosen = settings.guard ? save() : State{};
   int rounds = 0, chosen_round = 0;
   for (int round = 0; round < settings.rounds; ++round) {
     const State before_round = save();

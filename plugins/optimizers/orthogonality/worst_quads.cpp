@@ -4,11 +4,11 @@
 #include "quad_pieces.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
+#include <basinmesh/data/grid_quality.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <optional>
 #include <tuple>
 
@@ -83,25 +83,18 @@ std::vector<double> cells_around(const GridStack& grids, std::size_t h, std::uin
   return out;
 }
 
-// Node (i,j)'s column edges up and down, as grid_quality measures them (the other end's copy on
-// the side of the node's first sector inside the grid): how many tilt more than `ceiling`
-// degrees, and the sum of their tilts in degrees.
+// Node (i,j)'s column edges up and down, as grid_quality measures them: how many tilt more than
+// `ceiling` degrees, and the sum of their tilts in degrees.
 struct Tilts {
   int past = 0;
   double sum = 0;
 };
 Tilts column_tilts(const GridStack& grids, std::size_t h, std::uint32_t i, std::uint32_t j, double ceiling) {
-  const HorizonGrid& g = grids.horizons[h];
-  const std::size_t v = grids.node(i, j);
-  const int sector = i + 1 < grids.ni ? (j + 1 < grids.nj ? 0 : 6) : (j + 1 < grids.nj ? 2 : 4);
   Tilts out;
   for (const std::size_t other : {h - 1, h + 1}) {
     if (other >= grids.horizons.size()) continue;  // h - 1 wraps for h = 0
-    const HorizonGrid& o = grids.horizons[other];
-    const Vec3& a = copy_xyz(g, v, node_copy(grids, g, i, j, sector));
-    const Vec3& b = copy_xyz(o, v, node_copy(grids, o, i, j, sector));
-    const double tilt =
-        std::atan2(std::hypot(a[0] - b[0], a[1] - b[1]), std::abs(a[2] - b[2])) * 180 / std::numbers::pi;
+    const auto [a, b] = column_edge(grids, grids.horizons[h], grids.horizons[other], i, j);
+    const double tilt = tilt_degrees(a, b);
     out.past += tilt > ceiling;
     out.sum += tilt;
   }
