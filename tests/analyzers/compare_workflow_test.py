@@ -17,8 +17,8 @@ MODEL_A2 = Path(os.environ.get("BASINMESH_SHARED_DIR", SOURCE.parent / "shared")
 WORKFLOW = SOURCE / "tests" / "workflows" / "valid" / "compare-smoothers.yaml"
 VARIANTS = ["quality_uniform", "quality_cotangent"]
 HIGHER = ("orthogonality", "scaled_jacobian", "hex_fraction")
-LOWER = ("column_tilt", "xy_angle_deviation", "face_non_orthogonality", "inverted_cells", "node_to_horizon_distance",
-         "cells_with_scaled_jacobian_below")
+LOWER = ("column_tilt", "xy_angle_deviation", "face_non_orthogonality", "tpfa_flux_error", "inverted_cells",
+         "node_to_horizon_distance", "cells_with_scaled_jacobian_below")
 VOID = {"meta", "br", "img", "input", "link", "hr", "col", "area", "base", "wbr", "source", "track", "embed"}
 
 
@@ -152,10 +152,11 @@ class CompareWorkflow(unittest.TestCase):
         parser.close()
         self.assertEqual(parser.errors, [])
         self.assertEqual(parser.stack, [])
-        wanted = [m["name"] for m in self.json["metrics"] if m["name"].startswith(("orthogonality", "scaled_jacobian",
-                                                                                   "column_tilt"))]
+        wanted = [m["name"] for m in self.json["metrics"] if m["name"].startswith(
+            ("orthogonality", "scaled_jacobian", "column_tilt", "face_non_orthogonality", "tpfa_flux_error"))]
         self.assertEqual(parser.svgs, len(wanted))
-        self.assertIn("column_tilt", wanted)
+        for name in ("column_tilt", "face_non_orthogonality", "tpfa_flux_error"):  # the flow-readiness pair too
+            self.assertIn(name, wanted)
         for series in parser.series:
             self.assertEqual(series, VARIANTS)
 

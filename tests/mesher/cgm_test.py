@@ -243,6 +243,15 @@ class Mesher(unittest.TestCase):
         self.assertAlmostEqual(float(rows["scaled_jacobian.hexahedron"][3]),
                                checked["scaled_jacobian"]["hexahedron"]["min"], delta=1e-9)
         self.assertEqual(int(rows["scaled_jacobian.hexahedron"][2]), checked["cells_by_type"]["hexahedron"])
+        # The two-point flux error, face by face from the VTU: count, mean and worst agree.
+        errors = mesh_checker.two_point_flux_errors(mesh_checker.read_vtu(str(a2)))
+        tpfa = rows["tpfa_flux_error"]
+        self.assertEqual(int(tpfa[2]), len(errors))
+        self.assertAlmostEqual(float(tpfa[8]), float(errors.mean()), delta=1e-9)
+        self.assertAlmostEqual(float(tpfa[9]), float(errors.max()), delta=1e-9)
+        self.assertLess(float(errors.mean()), 0.5)  # most faces of a hex-dominant mesh are near-orthogonal
+        # On the flat box every face is orthogonal: no error at all.
+        self.assertLess(metrics["tpfa_flux_error"]["max"], 1e-9)
 
     def test_smoothing_keeps_the_mesh_valid_and_the_solvers_agree(self):
         """smoothers.laplacian between map and assemble on modelA2: every weighting gives a valid,

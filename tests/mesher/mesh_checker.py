@@ -196,6 +196,47 @@ def cell_volumes(P, ctype):
     return vol
 
 
+def two_point_flux_errors(mesh):
+    """Per interior face (faces matched by their sorted nodes): the two-point flux error of a linear
+    pressure field at its worst over the field's directions, |T d - A n| / A, with node-mean centres,
+    Newell normals, half transmissibilities A n.(c_f - x) / |c_f - x|^2 and T their harmonic sum
+    (0 when one is not positive). The independent reading of analyzers.quality's tpfa_flux_error."""
+    pts, types, off, con = mesh.points, mesh.types, mesh.offsets, mesh.connectivity
+    centre = np.zeros((len(types), 3))
+    rows, cells, polygons = [], [], []
+    for t in np.unique(types):
+        t = int(t)
+        ids = np.flatnonzero(types == t)
+        k = int(off[ids[0] + 1] - off[ids[0]])
+        nodes = con[off[ids][:, None] + np.arange(k)]
+        centre[ids] = pts[nodes].mean(axis=1)
+        for face in TRI_FACES[t] + QUAD_FACES[t]:
+            f = nodes[:, list(face)]
+            if f.shape[1] == 3:
+                f = np.concatenate([f, np.full((len(f), 1), -1)], axis=1)
+            rows.append(f)
+            cells.append(ids)
+    rows, cells = np.concatenate(rows), np.concatenate(cells)
+    key = np.sort(rows, axis=1)
+    group, count, order, starts = _group_rows(key)
+    pair = starts[count[np.arange(len(starts))] == 2]
+    a, b = order[pair], order[pair + 1]  # the two sides of each interior face
+    poly = rows[a]
+    quad = poly[:, 3] >= 0
+    corners = pts[np.where(poly < 0, poly[:, :1], poly)]  # a triangle's missing corner repeats its first
+    nxt = np.roll(corners, -1, axis=1)
+    normal = 0.5 * np.cross(corners, nxt).sum(axis=1)  # the area vector, outward from cell a
+    mid = np.where(quad[:, None], corners.mean(axis=1), corners[:, :3].mean(axis=1))
+    area = np.linalg.norm(normal, axis=1)
+    unit = normal / area[:, None]
+    xa, xb = centre[cells[a]], centre[cells[b]]
+    ha, hb = mid - xa, mid - xb
+    ta = area * np.einsum("ij,ij->i", unit, ha) / np.einsum("ij,ij->i", ha, ha)
+    tb = -area * np.einsum("ij,ij->i", unit, hb) / np.einsum("ij,ij->i", hb, hb)
+    t = np.where((ta > 0) & (tb > 0), 1.0 / (1.0 / np.where(ta > 0, ta, 1) + 1.0 / np.where(tb > 0, tb, 1)), 0.0)
+    return np.linalg.norm(t[:, None] * (xb - xa) - area[:, None] * unit, axis=1) / area
+
+
 # ---------------------------------------------------------------- helpers
 
 def _group_rows(rows):

@@ -95,7 +95,10 @@ PairedDelta paired_delta(const Metric& base, const Metric& other, std::size_t va
 
 // Histograms are drawn for the metrics a person reads as shapes.
 bool wants_histogram(std::string_view name) {
-  return name.starts_with("orthogonality") || name.starts_with("scaled_jacobian") || name.starts_with("column_tilt");
+  for (const std::string_view prefix :
+       {"orthogonality", "scaled_jacobian", "column_tilt", "face_non_orthogonality", "tpfa_flux_error"})
+    if (name.starts_with(prefix)) return true;
+  return false;
 }
 
 std::vector<std::size_t> bin(const std::vector<double>& values, double low, double high, std::size_t bins) {
@@ -173,13 +176,15 @@ void count_wins(Comparison& c, const Row& row) {
 // 1 - |θ - 90°|/90° (1 a rectangle), the scaled Jacobian 1 for a perfect cell
 // and <= 0 inverted, the hex fractions shares in [0, 1]: higher is better.
 // Tilt, corner-angle deviation and face non-orthogonality are angles in degrees
-// from the ideal (0): lower is better, as is the inverted-cell count. Counts
+// from the ideal (0), the two-point flux error a share of the exact flux: lower
+// is better, as is the inverted-cell count. Counts
 // and volumes describe the mesh, not its quality.
 Direction direction_of(std::string_view name) {
   for (const std::string_view prefix : {"orthogonality", "scaled_jacobian", "hex_fraction"})
     if (name.starts_with(prefix)) return Direction::higher_is_better;
-  for (const std::string_view prefix : {"column_tilt", "xy_angle_deviation", "face_non_orthogonality",
-                                        "node_to_horizon_distance", "cells_with_scaled_jacobian_below"})
+  for (const std::string_view prefix :
+       {"column_tilt", "xy_angle_deviation", "face_non_orthogonality", "tpfa_flux_error", "node_to_horizon_distance",
+        "cells_with_scaled_jacobian_below"})
     if (name.starts_with(prefix)) return Direction::lower_is_better;
   if (name == "inverted_cells") return Direction::lower_is_better;
   return Direction::neutral;

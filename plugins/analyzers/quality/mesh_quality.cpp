@@ -22,6 +22,37 @@ Vec3 point(const VolumeMesh& m, std::int64_t id) {
   return {m.points[o], m.points[o + 1], m.points[o + 2]};
 }
 
+Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+// An interior face seen from the first of its two cells: Newell's normal (outward from that cell, twice
+// the area) and the mean of its nodes.
+struct Face {
+  Vec3 normal, centre;
+
+  // Degrees between the line joining the two cell centres and the face normal.
+  [[nodiscard]] double non_orthogonality(const Vec3& from, const Vec3& to) const {
+    const Vec3 d = minus(to, from);
+    const double cosine = dot(d, normal) / (norm(d) * norm(normal));
+    return std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegree;
+  }
+
+  // The two-point flux approximation with half transmissibilities T_i = A n.(c_f - x_i) / |c_f - x_i|^2
+  // and T = (1/T_i + 1/T_j)^-1 (what Eclipse-style simulators compute) against the exact flux A n.g of a
+  // linear pressure field with gradient g: the error |g.(T d - A n)| / (A |g|), d = x_j - x_i, at its worst
+  // over the directions of g, |T d - A n| / A. 0 on a K-orthogonal pair of cells, sin(shear) on a sheared
+  // column; 1 when a centre lies beyond the face and the face carries nothing (T set to 0).
+  [[nodiscard]] double two_point_flux_error(const Vec3& from, const Vec3& to) const {
+    const double area = norm(normal) / 2;
+    const Vec3 unit{normal[0] / (2 * area), normal[1] / (2 * area), normal[2] / (2 * area)};
+    const Vec3 a = minus(centre, from), b = minus(centre, to), d = minus(to, from);
+    const double half_from = area * dot(unit, a) / dot(a, a), half_to = -area * dot(unit, b) / dot(b, b);
+    const double t = half_from > 0 && half_to > 0 ? 1 / (1 / half_from + 1 / half_to) : 0.0;
+    return norm(Vec3{t * d[0] - area * unit[0], t * d[1] - area * unit[1], t * d[2] - area * unit[2]}) / area;
+  }
+};
+
 void add(QualityReport& report, std::string name, std::string unit, std::vector<double> values, double low, double high,
          int bins) {
   Metric m{std::move(name), std::move(unit), std::move(values), {}};
@@ -35,6 +66,7 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
   const std::size_t n = mesh.cell_count();
   per_cell.scaled_jacobian.assign(n, 0.0);
   per_cell.face_non_orthogonality.assign(n, 0.0);
+  per_cell.tpfa_flux_error.assign(n, 0.0);
   std::map<CellType, std::vector<double>> by_type;
   std::map<CellType, double> volume_by_type;
   std::vector<Vec3> centre(n);
@@ -78,20 +110,20 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
   report.scalars["hex_fraction_by_count"] = n ? hexes / static_cast<double>(n) : 0.0;
   report.scalars["hex_fraction_by_volume"] = volume > 0 ? volume_by_type[CellType::hexahedron] / volume : 0.0;
 
-  // Face non-orthogonality: interior faces matched by their sorted nodes.
+  // Interior faces, matched by their sorted nodes: non-orthogonality and the two-point flux error.
   struct Seen {
     std::size_t cell;
     Vec3 normal, centre;
   };
   std::unordered_map<std::string, Seen> open;
-  std::vector<double> non_orthogonality;
+  std::vector<double> non_orthogonality, flux_error;
   for (std::size_t c = 0; c < n; ++c) {
     const auto type = static_cast<CellType>(mesh.cell_types[c]);
     for (const auto& face : cell_faces(type)) {
       std::vector<std::int64_t> ids;
       Vec3 mid{0, 0, 0}, normal{0, 0, 0};
       for (const int q : face) ids.push_back(mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);
-      for (std::size_t q = 0; q < ids.size(); ++q) {  // Newell's normal: any planar-ish polygon
+      for (std::size_t q = 0; q < ids.size(); ++q) {  // Newell's normal: any planar-ish polygon, twice its area
         const Vec3 a = point(mesh, ids[q]), b = point(mesh, ids[(q + 1) % ids.size()]);
         normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
         normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
@@ -105,19 +137,19 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
         open.emplace(std::move(key), Seen{c, normal, mid});
         continue;
       }
-      const Vec3& a = centre[it->second.cell];
-      const Vec3 d{centre[c][0] - a[0], centre[c][1] - a[1], centre[c][2] - a[2]};
-      const Vec3& nn = it->second.normal;
-      const double cosine = (d[0] * nn[0] + d[1] * nn[1] + d[2] * nn[2]) /
-                            (std::hypot(d[0], d[1], d[2]) * std::hypot(nn[0], nn[1], nn[2]));
-      const double angle = std::acos(std::clamp(cosine, -1.0, 1.0)) * kDegree;
+      const Face f{it->second.normal, it->second.centre};
+      const double angle = f.non_orthogonality(centre[it->second.cell], centre[c]);
       non_orthogonality.push_back(angle);
-      for (const std::size_t cell : {c, it->second.cell})
+      flux_error.push_back(f.two_point_flux_error(centre[it->second.cell], centre[c]));
+      for (const std::size_t cell : {c, it->second.cell}) {
         per_cell.face_non_orthogonality[cell] = std::max(per_cell.face_non_orthogonality[cell], angle);
+        per_cell.tpfa_flux_error[cell] = std::max(per_cell.tpfa_flux_error[cell], flux_error.back());
+      }
       open.erase(it);
     }
   }
   add(report, "face_non_orthogonality", "deg", std::move(non_orthogonality), 0.0, 90.0, 18);
+  add(report, "tpfa_flux_error", "", std::move(flux_error), 0.0, 1.0, 20);
 }
 
 void measure_grids(const GridStack& grids, QualityReport& report) {

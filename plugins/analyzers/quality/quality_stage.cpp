@@ -15,13 +15,17 @@ class QualityAnalyzer final : public Stage {
             "For a volume mesh: cells by type, hexahedron fraction by count and by volume, inverted cells, total "
             "volume, the scaled Jacobian of every cell (the sign-exact corner form of basinmesh/data/"
             "cell_geometry.hpp, per type) and the face non-orthogonality of every interior face (angle between "
-            "the line joining the two cell centres and the face normal, what finite-volume simulators care "
-            "about). For grids: the orthogonality of every quad (min over corners of 1 - |θ - 90°|/90°, in 3D), "
+            "the line joining the two cell centres and the face normal) with its two-point flux error: for a linear "
+            "pressure field, the flux a two-point (TPFA) simulator computes through the face, half "
+            "transmissibilities A n.(c_f - x)/|c_f - x|^2 from the node means, against the exact one, relative "
+            "to A |grad p| at its worst over the field's directions (0 K-orthogonal, sin(shear) in a sheared "
+            "column, 1 when a centre lies beyond the face). For grids: the orthogonality of every quad (min over "
+            "corners of 1 - |θ - 90°|/90°, in 3D), "
             "its largest corner-angle deviation in plan, the tilt from vertical of every column edge, and the "
             "distance of every node to its own horizon's triangles. Each "
             "metric is summarised (min, mean, P1, P5, median, fixed-bin histogram); the mesh output is the "
-            "input with scaled_jacobian and face_non_orthogonality (the worst of the cell's faces, degrees) cell "
-            "arrays, for ParaView.")
+            "input with scaled_jacobian, face_non_orthogonality (the worst of the cell's faces, degrees) and "
+            "tpfa_flux_error (the worst of its faces) cell arrays, for ParaView.")
         .optional_input<VolumeMesh>("mesh", "a volume mesh")
         .optional_input<GridStack>("grids", "grids mapped to 3D")
         .output<QualityReport>("report", "every metric, per element and summarised")
@@ -40,6 +44,7 @@ class QualityAnalyzer final : public Stage {
       measure_mesh(*mesh, report, per_cell);
       mesh->cell_data.push_back({"scaled_jacobian", 1, std::move(per_cell.scaled_jacobian)});
       mesh->cell_data.push_back({"face_non_orthogonality", 1, std::move(per_cell.face_non_orthogonality)});
+      mesh->cell_data.push_back({"tpfa_flux_error", 1, std::move(per_cell.tpfa_flux_error)});
       char buffer[200];
       std::snprintf(buffer, sizeof buffer,
                     "%.0f cells, %.0f inverted, hexahedra %.1f %% by count and %.1f %% by volume",
