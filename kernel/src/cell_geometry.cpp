@@ -1,4 +1,5 @@
 #include <basinmesh/data/cell_geometry.hpp>
+#include <basinmesh/parallel.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -144,34 +145,46 @@ const std::vector<std::vector<int>>& cell_faces(CellType type) {
   return tetra;
 }
 
-CellsChecked check_cells(const VolumeMesh& mesh, std::size_t first, const std::vector<std::string>& horizons) {
+CellsChecked check_cells(const VolumeMesh& mesh, std::size_t first, const std::vector<std::string>& horizons,
+                         int threads) {
+  // Chunks of a fixed size, summed in their order: the same volume whatever the thread count.
+  constexpr std::size_t kChunk = 1 << 16;
+  const std::size_t n = mesh.cell_count(), chunks = (n + kChunk - 1) / kChunk;
+  std::vector<CellsChecked> part(chunks);
+  parallel_for(chunks, threads, [&](std::size_t chunk) {
+    CellsChecked& out = part[chunk];
+    std::array<Vec3, 8> corners{};
+    for (std::size_t c = chunk * kChunk; c < std::min(n, (chunk + 1) * kChunk); ++c) {
+      const auto type = static_cast<CellType>(mesh.cell_types[c]);
+      const auto begin = mesh.offsets[c];
+      const int count = node_count(type);
+      for (int q = 0; q < count; ++q) {
+        const auto o = static_cast<std::size_t>(mesh.connectivity[static_cast<std::size_t>(begin + q)]) * 3;
+        corners[static_cast<std::size_t>(q)] = {mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
+      }
+      const std::span<const Vec3> view(corners.data(), static_cast<std::size_t>(count));
+      out.volume += cell_volume(type, view);
+      if (c < first) continue;
+      const double sj = scaled_jacobian(type, view);
+      if (!(sj > 0)) {
+        char at[96];
+        std::snprintf(at, sizeof at, "(%.6g, %.6g, %.6g)", corners[0][0], corners[0][1], corners[0][2]);
+        const int layer = static_cast<int>(mesh.cell_data[0].values[c]);
+        const auto l = static_cast<std::size_t>(layer);
+        const std::string between = layer >= 0 && l + 1 < horizons.size()
+                                        ? "between horizons " + horizons[l] + " and " + horizons[l + 1] + ", "
+                                        : std::string();
+        throw std::invalid_argument(between + "layer " + std::to_string(layer + 1) + ": a " +
+                                    std::string(to_string(type)) + " would be inverted (scaled Jacobian " +
+                                    std::to_string(sj) + ") at " + at + "; nothing was written");
+      }
+      out.min_scaled_jacobian = std::min(out.min_scaled_jacobian, sj);
+    }
+  });
   CellsChecked out;
-  std::vector<Vec3> corners(8);
-  for (std::size_t c = 0; c < mesh.cell_count(); ++c) {
-    const auto type = static_cast<CellType>(mesh.cell_types[c]);
-    const auto begin = mesh.offsets[c];
-    const int count = node_count(type);
-    for (int q = 0; q < count; ++q) {
-      const auto o = static_cast<std::size_t>(mesh.connectivity[static_cast<std::size_t>(begin + q)]) * 3;
-      corners[static_cast<std::size_t>(q)] = {mesh.points[o], mesh.points[o + 1], mesh.points[o + 2]};
-    }
-    const std::span<const Vec3> view(corners.data(), static_cast<std::size_t>(count));
-    out.volume += cell_volume(type, view);
-    if (c < first) continue;
-    const double sj = scaled_jacobian(type, view);
-    if (!(sj > 0)) {
-      char at[96];
-      std::snprintf(at, sizeof at, "(%.6g, %.6g, %.6g)", corners[0][0], corners[0][1], corners[0][2]);
-      const int layer = static_cast<int>(mesh.cell_data[0].values[c]);
-      const auto l = static_cast<std::size_t>(layer);
-      const std::string between = layer >= 0 && l + 1 < horizons.size()
-                                      ? "between horizons " + horizons[l] + " and " + horizons[l + 1] + ", "
-                                      : std::string();
-      throw std::invalid_argument(between + "layer " + std::to_string(layer + 1) + ": a " +
-                                  std::string(to_string(type)) + " would be inverted (scaled Jacobian " +
-                                  std::to_string(sj) + ") at " + at + "; nothing was written");
-    }
-    out.min_scaled_jacobian = std::min(out.min_scaled_jacobian, sj);
+  for (const CellsChecked& p : part) {
+    out.volume += p.volume;
+    out.min_scaled_jacobian = std::min(out.min_scaled_jacobian, p.min_scaled_jacobian);
   }
   return out;
 }

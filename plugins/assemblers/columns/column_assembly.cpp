@@ -76,21 +76,22 @@ void add_band_pyramids(const BandSurface& surface, const SubLayerPoints* sublaye
 // Welding leaves points no cell (nor facet left to the filler) uses: renumber the rest, keeping
 // their order.
 void remove_unused_points(VolumeMesh& mesh, std::vector<CavityFacet>& facets) {
-  std::vector<std::int64_t> id(mesh.point_count(), -1);
-  for (const auto v : mesh.connectivity) id[static_cast<std::size_t>(v)] = 0;
+  std::vector<bool> used(mesh.point_count(), false);  // a bit a point: the common case renumbers nothing
+  for (const auto v : mesh.connectivity) used[static_cast<std::size_t>(v)] = true;
   for (const auto& f : facets)
-    for (const auto v : f.polygon) id[static_cast<std::size_t>(v)] = 0;
+    for (const auto v : f.polygon) used[static_cast<std::size_t>(v)] = true;
+  if (std::find(used.begin(), used.end(), false) == used.end()) return;
+  std::vector<std::int64_t> id(mesh.point_count(), -1);
+  for (std::size_t v = 0; v < id.size(); ++v)
+    if (used[v]) id[v] = 0;
   std::int64_t next = 0;
-  std::vector<double> points;
-  points.reserve(mesh.points.size());
   for (std::size_t v = 0; v < id.size(); ++v) {
     if (id[v] < 0) continue;
     id[v] = next++;
-    points.insert(points.end(), mesh.points.begin() + static_cast<std::ptrdiff_t>(3 * v),
-                  mesh.points.begin() + static_cast<std::ptrdiff_t>(3 * v + 3));
+    for (std::size_t d = 0; d < 3; ++d)  // in place: a point only moves down
+      mesh.points[3 * static_cast<std::size_t>(id[v]) + d] = mesh.points[3 * v + d];
   }
-  if (next == static_cast<std::int64_t>(mesh.point_count())) return;
-  mesh.points = std::move(points);
+  mesh.points.resize(3 * static_cast<std::size_t>(next));
   for (auto& v : mesh.connectivity) v = id[static_cast<std::size_t>(v)];
   for (auto& v : mesh.face_connectivity) v = id[static_cast<std::size_t>(v)];
   for (auto& f : facets)
@@ -113,7 +114,8 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   double extent = 0;
   for (const auto& g : grids.horizons)
     for (const auto& p : g.xyz) extent = std::max({extent, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
-  const PointIndex index(grids, mesh, 1e-9 * extent);
+  std::optional<PointIndex> points(std::in_place, grids, mesh, 1e-9 * extent);  // let go once the cells hold ids
+  const PointIndex& index = *points;
   const std::size_t nh = grids.horizons.size();
   const std::size_t nf = model.faults.size();
 
@@ -132,6 +134,40 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   const FaultLips lips = banded ? fault_lips(grids, index) : FaultLips{};
   const FaultSurface faults = banded ? rebuild_faults(grids, lips, mesh) : FaultSurface{};
   const FaultBands bands = banded ? find_fault_bands(grids, lips, faults, mesh) : FaultBands{};
+  // A cell none of whose corners is on a fault's edge, alone in its layer, is a plain hexahedron that no
+  // later step touches: written at once, never held as a column cell (tens of millions of them).
+  std::vector<std::uint8_t> on_fault(grids.nodes_per_horizon(), banded ? 1 : 0);
+  for (const auto& g : grids.horizons)
+    for (std::size_t q = 0; q < grids.nodes_per_horizon(); ++q)
+      for (int e = 0; e < 4; ++e) {
+        if (g.edge_fault[q][e] < 0) continue;
+        const std::size_t east = q + 1, north = q + grids.ni;  // the ends of the GridEdges from q
+        for (const std::size_t end : e == kEast       ? std::array{q, east}
+                                     : e == kNorth    ? std::array{q, north}
+                                     : e == kDiagonal ? std::array{q, north + 1}
+                                                      : std::array{east, north})
+          on_fault[end] = 1;
+      }
+  auto divided = [&](std::size_t k) { return k < grids.layer_cells.size() && grids.layer_cells[k].count > 1; };
+  // Room for every cell and tagged face, and a few more for the cut cells (tens of millions of them are
+  // not copied by doubling).
+  const std::size_t quads = static_cast<std::size_t>(grids.ni - 1) * (grids.nj - 1);
+  std::size_t expected = 0, faces = nh * quads;
+  for (std::size_t k = 0; k + 1 < nh; ++k) {
+    const std::size_t count = divided(k) ? static_cast<std::size_t>(grids.layer_cells[k].count) : 1;
+    expected += count * quads;
+    faces += count * 2 * (grids.ni + grids.nj);  // on the box sides
+  }
+  expected += expected / 50 + 1024;
+  faces += faces / 50 + 1024;
+  mesh.cell_types.reserve(expected);
+  mesh.offsets.reserve(expected + 1);
+  mesh.connectivity.reserve(8 * expected);
+  for (std::vector<double>* a : column_arrays(mesh)) a->reserve(expected);
+  mesh.face_offsets.reserve(faces + 1);
+  mesh.face_tag.reserve(faces);
+  mesh.face_connectivity.reserve(4 * faces);
+  std::size_t plain = 0;
   std::vector<ColumnCell> cells;
   for (std::size_t k = 0; k + 1 < nh; ++k) {
     const HorizonGrid& top = grids.horizons[k];
@@ -199,7 +235,13 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
           }
           const std::size_t n0 = cell.node[0];
           cell.block = copy_block(top, n0, node_copy(grids, top, i + part[0].di, j + part[0].dj, part[0].sector));
-          cells.push_back(cell);
+          if (cell.corners == 4 && !divided(k) &&
+              std::none_of(cell.node.begin(), cell.node.end(), [&](std::size_t n) { return on_fault[n] != 0; })) {
+            emit_hexahedron(cell, mesh);
+            ++plain;
+          } else {
+            cells.push_back(cell);
+          }
         }
       }
   }
@@ -230,10 +272,11 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   BandSurface surface = banded
                             ? band_surface(grids, index, faults, bands, halved, sublayers ? &*sublayers : nullptr, mesh)
                             : BandSurface{};
+  points.reset();
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
   if (banded) add_band_pyramids(surface, sublayers ? &*sublayers : nullptr, mesh);
   remove_unused_points(mesh, surface.facets);
-  report.hexahedra = conformity.hexahedra;
+  report.hexahedra = plain + conformity.hexahedra;
   report.wedges = conformity.wedges;
   report.pyramids = conformity.pyramids + surface.pyramids.size();
   report.tetrahedra = conformity.tetrahedra;
@@ -244,7 +287,7 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   // Every cell checked, and its volume summed (the cavities' are the filler's).
   std::vector<std::string> horizon_names;  // so that a refusal names the layer's horizons
   for (const auto& h : model.horizons) horizon_names.push_back(h.name);
-  const CellsChecked checked = check_cells(mesh, 0, horizon_names);
+  const CellsChecked checked = check_cells(mesh, 0, horizon_names, settings.threads);
   report.min_scaled_jacobian = checked.min_scaled_jacobian;
   report.volume = checked.volume;
   UnfilledMesh out;

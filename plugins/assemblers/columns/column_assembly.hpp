@@ -14,6 +14,7 @@ namespace basinmesh::assembly {
 struct AssemblySettings {
   double weld_tolerance = 0.05;           // crossing lips welded within this fraction of the mean layer thickness
   double sublayer_weld_tolerance = 0.25;  // crossing sub-layers: a fraction of the mean sub-layer thickness
+  int threads = 1;                        // for checking the cells
 };
 
 struct AssemblyReport {

@@ -32,6 +32,9 @@ class PointIndex {
   PointIndex(const GridStack& grids, VolumeMesh& mesh, double tolerance) : grids_(grids) {
     first_.resize(grids.horizons.size());
     alias_.resize(grids.horizons.size());
+    std::size_t points = mesh.point_count();
+    for (const HorizonGrid& g : grids.horizons) points += g.xyz.size() + g.splits.size();
+    mesh.points.reserve(3 * points);
     for (std::size_t h = 0; h < grids.horizons.size(); ++h) {
       const HorizonGrid& g = grids.horizons[h];
       first_[h].resize(grids.nodes_per_horizon());
@@ -40,6 +43,10 @@ class PointIndex {
           const std::size_t n = grids.node(i, j);
           const std::uint8_t copies = node_copy_count(grids, g, i, j);
           first_[h][n] = static_cast<std::int64_t>(mesh.point_count());
+          if (copies == 1) {  // the common case, without a list of ids
+            mesh.add_point(g.xyz[n]);
+            continue;
+          }
           std::vector<std::int64_t> ids;
           for (std::uint8_t c = 0; c < copies; ++c) {
             const Vec3& p = copy_xyz(g, n, c);
@@ -54,7 +61,7 @@ class PointIndex {
             }
             ids.push_back(id);
           }
-          if (copies > 1) alias_[h][n] = std::move(ids);
+          alias_[h][n] = std::move(ids);
         }
     }
   }

@@ -50,6 +50,7 @@ class ColumnAssembler final : public Stage {
     AssemblySettings settings;
     settings.weld_tolerance = ctx.params().real("weld_tolerance");
     settings.sublayer_weld_tolerance = ctx.params().real("sublayer_weld_tolerance");
+    settings.threads = ctx.threads();
     AssemblyReport report;
     auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), settings, report);
     const double cells = static_cast<double>(mesh.mesh->cell_count());

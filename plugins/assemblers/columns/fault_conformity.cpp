@@ -12,18 +12,25 @@
 namespace basinmesh::assembly {
 namespace {
 
+void add_face(VolumeMesh& mesh, std::initializer_list<std::int64_t> nodes, std::int32_t tag) {
+  if (tag < 0) return;
+  mesh.face_connectivity.insert(mesh.face_connectivity.end(), nodes);
+  mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+  mesh.face_tag.push_back(tag);
+}
+
 class Emitter {
  public:
-  explicit Emitter(VolumeMesh& mesh) : mesh_(mesh) {}
+  explicit Emitter(VolumeMesh& mesh) : mesh_(mesh), arrays_(column_arrays(mesh)) {}
 
   void cell(CellType type, std::initializer_list<std::int64_t> nodes, const ColumnCell& from) {
     mesh_.add_cell(type, nodes);
     count(type, from);
   }
   void count(CellType type, const ColumnCell& from) {
-    layer_.values.push_back(from.layer);
-    block_.values.push_back(from.block);
-    k_.values.push_back(from.k);
+    arrays_[0]->push_back(from.layer);
+    arrays_[1]->push_back(from.block);
+    arrays_[2]->push_back(from.k);
     switch (type) {
       case CellType::hexahedron:
         ++report.hexahedra;
@@ -39,12 +46,7 @@ class Emitter {
         break;
     }
   }
-  void face(std::initializer_list<std::int64_t> nodes, std::int32_t tag) {
-    if (tag < 0) return;
-    mesh_.face_connectivity.insert(mesh_.face_connectivity.end(), nodes);
-    mesh_.face_offsets.push_back(static_cast<std::int64_t>(mesh_.face_connectivity.size()));
-    mesh_.face_tag.push_back(tag);
-  }
+  void face(std::initializer_list<std::int64_t> nodes, std::int32_t tag) { add_face(mesh_, nodes, tag); }
   // A cell through ids (VTK order) or through their mirror image, whichever has a positive
   // volume, with its scaled Jacobian.
   struct Oriented {
@@ -137,20 +139,34 @@ class Emitter {
         cell(CellType::tetra, {b[0], b[1], b[2], apex}, c);
     }
   }
-  void finish() {
-    mesh_.cell_data.push_back(std::move(layer_));
-    mesh_.cell_data.push_back(std::move(block_));
-    mesh_.cell_data.push_back(std::move(k_));
-  }
 
   ConformityReport report;
 
  private:
   VolumeMesh& mesh_;
-  NamedArray layer_{"layer", 1, {}}, block_{"block", 1, {}}, k_{"k", 1, {}};
+  std::array<std::vector<double>*, 3> arrays_;  // layer, block, k
 };
 
 }  // namespace
+
+std::array<std::vector<double>*, 3> column_arrays(VolumeMesh& mesh) {
+  if (mesh.cell_data.empty())
+    for (const char* name : {"layer", "block", "k"}) mesh.cell_data.push_back({name, 1, {}});
+  return {&mesh.cell_data[0].values, &mesh.cell_data[1].values, &mesh.cell_data[2].values};
+}
+
+void emit_hexahedron(const ColumnCell& c, VolumeMesh& mesh) {
+  const auto& u = c.up;
+  const auto& d = c.down;
+  mesh.add_cell(CellType::hexahedron, {d[0], d[1], d[2], d[3], u[0], u[1], u[2], u[3]});
+  const auto arrays = column_arrays(mesh);
+  arrays[0]->push_back(c.layer);
+  arrays[1]->push_back(c.block);
+  arrays[2]->push_back(c.k);
+  add_face(mesh, {d[0], d[1], d[2], d[3]}, c.bottom_tag);
+  add_face(mesh, {u[0], u[1], u[2], u[3]}, c.top_tag);
+  for (int e = 0; e < 4; ++e) add_face(mesh, {d[e], d[(e + 1) % 4], u[(e + 1) % 4], u[e]}, c.side_tag[e]);
+}
 
 FaceKey face_key(std::array<std::int64_t, 4> q) {
   std::sort(q.begin(), q.end());
@@ -503,7 +519,6 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     }
     out.star(c, pieces);
   }
-  out.finish();
   return out.report;
 }
 

@@ -49,7 +49,14 @@ using FaceKey = std::array<std::int64_t, 4>;  // a quad's point ids, sorted
 // smallest point id, orientation kept.
 [[nodiscard]] std::array<std::array<std::int64_t, 3>, 2> split_quad(const std::array<std::int64_t, 4>& q);
 
-// Appends every cell to the mesh (with cell arrays layer, block and k) and the
+// The mesh's first three cell arrays, layer, block and k, made when the mesh has none.
+std::array<std::vector<double>*, 3> column_arrays(VolumeMesh& mesh);
+
+// A column cell that touches no fault (none of its corners on a fault's edge, one cell in its layer): its
+// hexahedron and tagged faces appended as emit_cells would, the cell arrays continued.
+void emit_hexahedron(const ColumnCell& cell, VolumeMesh& mesh);
+
+// Appends every cell to the mesh (continuing the cell arrays layer, block and k) and the
 // tagged faces (each cell's top_tag and bottom_tag, sides).
 // pillars: for each split grid node, every point id of its copies.
 // split_faces: quad faces that meet two triangles (fault bands); a cell with one is cut from its

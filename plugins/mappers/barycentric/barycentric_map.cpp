@@ -2,6 +2,8 @@
 
 #include "triangle_locator.hpp"
 
+#include <basinmesh/parallel.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -178,12 +180,18 @@ std::int16_t fault_at(const GridStack& grids, const HorizonGrid& g, std::size_t 
 // planar fault), not beside it. Copies on the border stay: they lie on the fault's line on
 // the box side already.
 void align_pillars(GridStack& out, const std::vector<std::unique_ptr<TriangleLocator>>& locators,
-                   const std::vector<std::vector<SideStep>>& steps, MapReport& report) {
+                   const std::vector<std::vector<SideStep>>& steps, int threads, MapReport& report) {
   const auto& unfolded = *out.unfolded;
   std::map<std::size_t, std::vector<std::pair<std::size_t, std::size_t>>> by_node;  // node -> (horizon, step)
   for (std::size_t h = 0; h < steps.size(); ++h)
     for (std::size_t k = 0; k < steps[h].size(); ++k) by_node[steps[h][k].node].emplace_back(h, k);
-  for (const auto& [n, list] : by_node) {
+  // Each node's copies alone, nodes side by side; the counts summed in node order.
+  const std::vector<std::pair<std::size_t, std::vector<std::pair<std::size_t, std::size_t>>>> nodes(by_node.begin(),
+                                                                                                    by_node.end());
+  std::vector<MapReport> slid(nodes.size());
+  parallel_for(nodes.size(), threads, [&](std::size_t at) {
+    const auto& [n, list] = nodes[at];
+    MapReport& counts = slid[at];
     std::vector<Vec3> points;
     for (const auto& [h, k] : list) points.push_back(copy_xyz(out.horizons[h], n, steps[h][k].copy));
     const auto [centre, direction] = fit_line(points);
@@ -228,11 +236,15 @@ void align_pillars(GridStack& out, const std::vector<std::unique_ptr<TriangleLoc
       const auto x = on_side(uh, *locators[h], at_arc(p, s, t), step.step);
       if (!x || miss(t) > best) continue;
       Vec3& target = step.copy == 0 ? g.xyz[n] : const_cast<Vec3&>(copy_xyz(g, n, step.copy));
-      report.largest_slide = std::max(
-          report.largest_slide, std::hypot(x->first[0] - target[0], x->first[1] - target[1], x->first[2] - target[2]));
+      counts.largest_slide = std::max(
+          counts.largest_slide, std::hypot(x->first[0] - target[0], x->first[1] - target[1], x->first[2] - target[2]));
       target = x->first;
-      ++report.aligned;
+      ++counts.aligned;
     }
+  });
+  for (const MapReport& r : slid) {
+    report.aligned += r.aligned;
+    report.largest_slide = std::max(report.largest_slide, r.largest_slide);
   }
 }
 
@@ -241,13 +253,15 @@ void align_pillars(GridStack& out, const std::vector<std::unique_ptr<TriangleLoc
 GridStack map_to_3d(const GridStack& grids, const MapSettings& settings, MapReport& report) {
   GridStack out = grids;
   const std::size_t nh = out.horizons.size();
-  std::vector<std::unique_ptr<TriangleLocator>> locators;
+  std::vector<std::unique_ptr<TriangleLocator>> locators(nh);
   std::vector<std::vector<SideStep>> steps(nh);
-  for (std::size_t hi = 0; hi < nh; ++hi) {
+  std::vector<MapReport> mapped(nh);  // each horizon's counts, summed in order
+  parallel_for(nh, settings.threads, [&](std::size_t hi) {
     HorizonGrid& g = out.horizons[hi];
     const UnfoldedHorizon& h = grids.unfolded->horizons[hi];
-    locators.push_back(std::make_unique<TriangleLocator>(h));
-    const TriangleLocator& locator = *locators.back();
+    locators[hi] = std::make_unique<TriangleLocator>(h);
+    const TriangleLocator& locator = *locators[hi];
+    MapReport& counts = mapped[hi];
     const std::string& name = grids.model->horizons[hi].name;
     g.xyz.assign(out.nodes_per_horizon(), Vec3{0, 0, 0});
     g.block.assign(out.nodes_per_horizon(), -1);
@@ -288,15 +302,19 @@ GridStack map_to_3d(const GridStack& grids, const MapSettings& settings, MapRepo
             g.block[n] = x->second;
           } else {
             g.splits.push_back({static_cast<std::uint32_t>(n), c, x->first, x->second});
-            ++report.split;
+            ++counts.split;
           }
         }
-        ++report.nodes;
+        ++counts.nodes;
       }
+  });
+  for (const MapReport& counts : mapped) {
+    report.split += counts.split;
+    report.nodes += counts.nodes;
   }
   // Walls that move between horizons (placement per_horizon) are meshed in fault bands, which
   // keep every copy on its own lip: no pillars to slide onto.
-  if (settings.align_pillars && !fault_walls_move(out)) align_pillars(out, locators, steps, report);
+  if (settings.align_pillars && !fault_walls_move(out)) align_pillars(out, locators, steps, settings.threads, report);
   return out;
 }
 

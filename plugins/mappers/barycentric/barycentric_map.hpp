@@ -9,6 +9,7 @@ namespace basinmesh::mapping {
 
 struct MapSettings {
   bool align_pillars = true;  // slide split copies along their lips onto one pillar line per node
+  int threads = 1;            // horizons mapped at once
 };
 
 struct MapReport {

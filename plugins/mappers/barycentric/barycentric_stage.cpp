@@ -26,6 +26,7 @@ class BarycentricMapper final : public Stage {
   void run(RunContext& ctx) override {
     MapSettings settings;
     settings.align_pillars = ctx.params().boolean("align_pillars");
+    settings.threads = ctx.threads();
     MapReport report;
     auto grids = map_to_3d(*ctx.in<GridStack>("grids"), settings, report);
     ctx.info(std::to_string(report.nodes) + " nodes mapped to 3D, " + std::to_string(report.split) +

@@ -1,8 +1,10 @@
 #include "matched_nodes.hpp"
 
+#include "edge_bins.hpp"
 #include "grid_refinement.hpp"
 
 #include <basinmesh/data/plane.hpp>
+#include <basinmesh/parallel.hpp>
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -74,28 +76,25 @@ class HorizonMatcher {
     const auto& p = path.points;
     std::vector<Crossing> crossings;
     const std::uint32_t ni = grids_.ni;
-    const std::uint32_t nj = grids_.nj;
+    const EdgeBins edges(grids_, g_.uv, p);
     for (std::size_t k = 0; k + 1 < p.size(); ++k) {
       const double x0 = std::min(p[k][0], p[k + 1][0]), x1 = std::max(p[k][0], p[k + 1][0]);
       const double y0 = std::min(p[k][1], p[k + 1][1]), y1 = std::max(p[k][1], p[k + 1][1]);
-      for (std::uint32_t j = 0; j < nj; ++j)
-        for (std::uint32_t i = 0; i < ni; ++i) {
-          const std::size_t a = grids_.node(i, j);
-          for (const std::size_t b : {i + 1 < ni ? grids_.node(i + 1, j) : a, j + 1 < nj ? grids_.node(i, j + 1) : a}) {
-            if (b == a) continue;
-            const Vec2& ua = g_.uv[a];
-            const Vec2& ub = g_.uv[b];
-            if (std::max(ua[0], ub[0]) < x0 || std::min(ua[0], ub[0]) > x1 || std::max(ua[1], ub[1]) < y0 ||
-                std::min(ua[1], ub[1]) > y1)
-              continue;
-            double tp = 0, ta = 0;
-            if (intersect(p[k], p[k + 1], ua, ub, tp, ta))
-              crossings.push_back({static_cast<double>(k) + tp,
-                                   a,
-                                   b,
-                                   {p[k][0] + tp * (p[k + 1][0] - p[k][0]), p[k][1] + tp * (p[k + 1][1] - p[k][1])}});
-          }
-        }
+      for (const std::uint64_t key : edges.near(x0, y0, x1, y1)) {  // in the grid's order: ties sort alike
+        const auto a = static_cast<std::size_t>(key / 2);
+        const std::size_t b = key % 2 == 0 ? a + 1 : a + ni;
+        const Vec2& ua = g_.uv[a];
+        const Vec2& ub = g_.uv[b];
+        if (std::max(ua[0], ub[0]) < x0 || std::min(ua[0], ub[0]) > x1 || std::max(ua[1], ub[1]) < y0 ||
+            std::min(ua[1], ub[1]) > y1)
+          continue;
+        double tp = 0, ta = 0;
+        if (intersect(p[k], p[k + 1], ua, ub, tp, ta))
+          crossings.push_back({static_cast<double>(k) + tp,
+                               a,
+                               b,
+                               {p[k][0] + tp * (p[k + 1][0] - p[k][0]), p[k][1] + tp * (p[k + 1][1] - p[k][1])}});
+      }
     }
     std::stable_sort(crossings.begin(), crossings.end(),
                      [](const Crossing& a, const Crossing& b) { return a.s < b.s; });
@@ -450,15 +449,40 @@ Polyline2 oriented_like(const Polyline2& path, const Polyline2& reference) {
 // The grid follows its moved nodes: border nodes re-spaced between the fixed
 // ones along each side, interior nodes by the discrete harmonic extension
 // (5-point Laplacian) of the fixed nodes' displacement.
-// The factorised grid Laplacian of the last horizon: horizons whose fixed nodes are the same
-// (every fault across every horizon) share it.
+// The factorised 5-point Laplacian of a grid's free nodes (neither border nor fault path): horizons whose
+// fixed nodes are the same (every fault across every horizon, shared chains) share it.
 struct FollowSolver {
   std::vector<std::int64_t> unknown;  // per node: its unknown, or -1 when fixed
+  std::int64_t count = 0;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt;
 };
 
+FollowSolver follow_solver(const GridStack& grids, const HorizonGrid& g, const std::string& where) {
+  const std::uint32_t ni = grids.ni, nj = grids.nj;
+  FollowSolver out;
+  out.unknown.assign(grids.nodes_per_horizon(), -1);
+  for (std::size_t v = 0; v < out.unknown.size(); ++v)
+    if (!(g.flags[v] & (kBorder | kFaultPath))) out.unknown[v] = out.count++;
+  if (out.count == 0) return out;
+  std::vector<Eigen::Triplet<double>> entries;
+  for (std::uint32_t j = 1; j + 1 < nj; ++j)
+    for (std::uint32_t i = 1; i + 1 < ni; ++i) {
+      const std::size_t v = grids.node(i, j);
+      if (out.unknown[v] < 0) continue;
+      entries.emplace_back(out.unknown[v], out.unknown[v], 4.0);
+      for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni})
+        if (out.unknown[w] >= 0) entries.emplace_back(out.unknown[v], out.unknown[w], -1.0);
+    }
+  Eigen::SparseMatrix<double> a(out.count, out.count);
+  a.setFromTriplets(entries.begin(), entries.end());
+  out.ldlt = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(a);
+  if (out.ldlt->info() != Eigen::Success) throw std::runtime_error(where + ": the grid-follow system is singular");
+  return out;
+}
+
 void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where,
-                        FollowSolver& cache) {
+                        const FollowSolver& solver) {
+  if (g.uv == coons.uv) return;  // nothing moved (no fault on this horizon): the Coons grid stands
   const std::uint32_t ni = grids.ni, nj = grids.nj;
   // The border counter-clockwise from SW.
   std::vector<std::size_t> loop;
@@ -516,38 +540,19 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
     }
   }
   // Interior: Laplace of the displacement, fixed on the border and the fault chains.
-  const std::size_t n = grids.nodes_per_horizon();
-  std::vector<std::int64_t> unknown(n, -1);
-  std::int64_t count = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (!(g.flags[v] & (kBorder | kFaultPath))) unknown[v] = count++;
-  if (count > 0) {
-    const bool reuse = cache.ldlt && cache.unknown == unknown;
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(count, 2);
+  if (solver.count > 0) {
+    const auto& unknown = solver.unknown;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(solver.count, 2);
     for (std::uint32_t j = 1; j + 1 < nj; ++j)
       for (std::uint32_t i = 1; i + 1 < ni; ++i) {
         const std::size_t v = grids.node(i, j);
         if (unknown[v] < 0) continue;
-        if (!reuse) entries.emplace_back(unknown[v], unknown[v], 4.0);
-        for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni}) {
-          if (unknown[w] >= 0) {
-            if (!reuse) entries.emplace_back(unknown[v], unknown[w], -1.0);
-          } else {
+        for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni})
+          if (unknown[w] < 0)
             for (int d = 0; d < 2; ++d) rhs(unknown[v], d) += g.uv[w][d] - coons.uv[w][d];
-          }
-        }
       }
-    if (!reuse) {
-      Eigen::SparseMatrix<double> a(count, count);
-      a.setFromTriplets(entries.begin(), entries.end());
-      cache.ldlt = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(a);
-      cache.unknown = unknown;
-      if (cache.ldlt->info() != Eigen::Success)
-        throw std::runtime_error(where + ": the grid-follow system is singular");
-    }
-    const Eigen::MatrixXd x = cache.ldlt->solve(rhs);
-    for (std::size_t v = 0; v < n; ++v)
+    const Eigen::MatrixXd x = solver.ldlt->solve(rhs);
+    for (std::size_t v = 0; v < unknown.size(); ++v)
       if (unknown[v] >= 0) g.uv[v] = {coons.uv[v][0] + x(unknown[v], 0), coons.uv[v][1] + x(unknown[v], 1)};
   }
   for (std::uint32_t j = 0; j + 1 < nj; ++j)
@@ -723,59 +728,91 @@ GridStack match_once(const GridStack& grids, const MatchSettings& settings, Matc
                                   "supported yet (try placement: per_horizon)");
   }
   report.moved = 0;
-  FollowSolver solver;
-  for (std::size_t h = 0; h < nh; ++h) {
-    HorizonGrid& g = out.horizons[h];
-    HorizonMatcher matcher(out, g, settings, report, h, where(h));
-    std::vector<std::pair<std::size_t, Vec2>> junctions;  // node, where on this horizon
-    for (const auto& path : unfolded.horizons[h].fault_paths) {
-      const Chain& c = chains.at(path.fault);
-      if (!path.ends_inside) {
-        const bool junction = path.ends_on != BorderTag::kNone;  // the chain's last node is the other fault's
-        const Polyline2 own = junction ? path.path : oriented_like(path.path, c.path);
-        // Each end stays on its side of the box: a border node cannot pass a corner.
-        for (const auto& [node, end] :
-             {std::pair{c.nodes.front(), own.points.front()}, std::pair{c.nodes.back(), own.points.back()}}) {
-          if (junction && node == c.nodes.back()) continue;
-          const int from = side_of(grids, node);
-          const std::size_t near = nearest_border_node(grids, grids.horizons[h], end);
-          if (near != node && (grids.horizons[h].flags[near] & kCorner))
-            throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
-                                        " meets the box at a corner here: placement shared cannot move a grid node "
-                                        "onto a corner; not supported yet (try other cells, or placement: "
-                                        "per_horizon)");
-          const int to = side_of(grids, near);
-          if (from >= 0 && to >= 0 && from != to)
-            throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " reaches the " + kSides[to] +
-                                        " side of the box here but the " + kSides[from] + " side on horizon " +
-                                        model.horizons[reference.at(path.fault)].name +
-                                        ": placement shared cannot follow it round a corner; not supported yet "
-                                        "(try other cells, or placement: per_horizon)");
-        }
-        if (junction) {  // the other fault's node is the junction: it goes where this horizon's traces meet
-          matcher.place({c.nodes.begin(), c.nodes.end() - 1}, {c.fraction.begin(), c.fraction.end() - 1}, own);
-          junctions.emplace_back(c.nodes.back(), own.points.back());
-        } else
-          matcher.place(c.nodes, c.fraction, own);
-        matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
-        continue;
-      }
-      // The part of the chain this horizon's shorter trace reaches, at the same distances from the border.
-      const double scale = length(c.path) > 0 ? length(path.path) / length(c.path) : 1.0;
-      std::vector<std::size_t> nodes;
-      std::vector<double> fraction;
-      for (std::size_t k = 0; k < c.nodes.size() && c.fraction[k] <= scale * (1 + 1e-12); ++k) {
-        nodes.push_back(c.nodes[k]);
-        fraction.push_back(scale > 0 ? std::min(1.0, c.fraction[k] / scale) : 0.0);
-      }
-      if (nodes.size() < 2) continue;  // the fault barely enters this horizon: too short for the grid
-      matcher.place(nodes, fraction, path.path);
-      matcher.wall(nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+  // Each grid follows its moved nodes once every horizon is matched, side by side: runs of horizons with
+  // the same fixed nodes share one factorised Laplacian. A refusal in the matching of a horizon comes after
+  // any fold of the horizons before it, as when they were followed one after another.
+  auto follow = [&](std::size_t count) {
+    if (count == 0) return;
+    auto fixed = [&](std::size_t h, std::size_t n) { return out.horizons[h].flags[n] & (kBorder | kFaultPath); };
+    std::vector<std::size_t> runs{0};
+    for (std::size_t h = 1; h < count; ++h) {
+      bool same = true;
+      for (std::size_t n = 0; n < out.nodes_per_horizon() && same; ++n) same = fixed(h, n) == fixed(h - 1, n);
+      if (!same) runs.push_back(h);
     }
-    // After every chain is placed: the other fault's placement put its node at its own fraction, off the junction.
-    for (const auto& [node, at] : junctions) g.uv[node] = at;
-    follow_moved_nodes(out, grids.horizons[h], g, where(h), solver);
+    runs.push_back(count);
+    // One Laplacian per run in which a grid moved, factorised side by side; then every grid follows.
+    std::vector<FollowSolver> solvers(runs.size() - 1);
+    parallel_for(solvers.size(), settings.threads, [&](std::size_t r) {
+      for (std::size_t h = runs[r]; h < runs[r + 1]; ++h)
+        if (out.horizons[h].uv != grids.horizons[h].uv) {
+          solvers[r] = follow_solver(out, out.horizons[h], where(h));
+          return;
+        }
+    });
+    parallel_for(count, settings.threads, [&](std::size_t h) {
+      const auto r = static_cast<std::size_t>(std::upper_bound(runs.begin(), runs.end(), h) - runs.begin()) - 1;
+      follow_moved_nodes(out, grids.horizons[h], out.horizons[h], where(h), solvers[r]);
+    });
+  };
+  std::size_t matched = 0;
+  try {
+    for (std::size_t h = 0; h < nh; ++h, ++matched) {
+      HorizonGrid& g = out.horizons[h];
+      HorizonMatcher matcher(out, g, settings, report, h, where(h));
+      std::vector<std::pair<std::size_t, Vec2>> junctions;  // node, where on this horizon
+      for (const auto& path : unfolded.horizons[h].fault_paths) {
+        const Chain& c = chains.at(path.fault);
+        if (!path.ends_inside) {
+          const bool junction = path.ends_on != BorderTag::kNone;  // the chain's last node is the other fault's
+          const Polyline2 own = junction ? path.path : oriented_like(path.path, c.path);
+          // Each end stays on its side of the box: a border node cannot pass a corner.
+          for (const auto& [node, end] :
+               {std::pair{c.nodes.front(), own.points.front()}, std::pair{c.nodes.back(), own.points.back()}}) {
+            if (junction && node == c.nodes.back()) continue;
+            const int from = side_of(grids, node);
+            const std::size_t near = nearest_border_node(grids, grids.horizons[h], end);
+            if (near != node && (grids.horizons[h].flags[near] & kCorner))
+              throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
+                                          " meets the box at a corner here: placement shared cannot move a grid node "
+                                          "onto a corner; not supported yet (try other cells, or placement: "
+                                          "per_horizon)");
+            const int to = side_of(grids, near);
+            if (from >= 0 && to >= 0 && from != to)
+              throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " reaches the " + kSides[to] +
+                                          " side of the box here but the " + kSides[from] + " side on horizon " +
+                                          model.horizons[reference.at(path.fault)].name +
+                                          ": placement shared cannot follow it round a corner; not supported yet "
+                                          "(try other cells, or placement: per_horizon)");
+          }
+          if (junction) {  // the other fault's node is the junction: it goes where this horizon's traces meet
+            matcher.place({c.nodes.begin(), c.nodes.end() - 1}, {c.fraction.begin(), c.fraction.end() - 1}, own);
+            junctions.emplace_back(c.nodes.back(), own.points.back());
+          } else
+            matcher.place(c.nodes, c.fraction, own);
+          matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+          continue;
+        }
+        // The part of the chain this horizon's shorter trace reaches, at the same distances from the border.
+        const double scale = length(c.path) > 0 ? length(path.path) / length(c.path) : 1.0;
+        std::vector<std::size_t> nodes;
+        std::vector<double> fraction;
+        for (std::size_t k = 0; k < c.nodes.size() && c.fraction[k] <= scale * (1 + 1e-12); ++k) {
+          nodes.push_back(c.nodes[k]);
+          fraction.push_back(scale > 0 ? std::min(1.0, c.fraction[k] / scale) : 0.0);
+        }
+        if (nodes.size() < 2) continue;  // the fault barely enters this horizon: too short for the grid
+        matcher.place(nodes, fraction, path.path);
+        matcher.wall(nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+      }
+      // After every chain is placed: the other fault's placement put its node at its own fraction, off the junction.
+      for (const auto& [node, at] : junctions) g.uv[node] = at;
+    }
+  } catch (const std::exception&) {
+    follow(matched);
+    throw;
   }
+  follow(nh);
   return out;
 }
 

@@ -14,6 +14,7 @@ struct MatchSettings {
   bool shared = true;                 // one chain per fault, the same (i,j) on every horizon
   double max_angle = 160.0;           // degrees: no quad angle may pass it (nor fall below 180 - it)
   std::uint32_t max_refinements = 4;  // rounds of a column and a row inserted where nodes are too few
+  int threads = 1;                    // grids following their moved nodes at once
 };
 
 // The shared chains cannot be followed: a fault's trace moves too far between horizons for one

@@ -46,6 +46,7 @@ class NearestMatcher final : public Stage {
     settings.shared = placement != "per_horizon";
     settings.max_angle = ctx.params().real("max_angle");
     settings.max_refinements = static_cast<std::uint32_t>(ctx.params().integer("max_refinements"));
+    settings.threads = ctx.threads();
     MatchReport report;
     const auto& in = *ctx.in<GridStack>("grids");
     auto grids = [&] {

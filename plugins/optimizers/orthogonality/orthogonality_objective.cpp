@@ -1,6 +1,6 @@
 #include "orthogonality_objective.hpp"
 
-#include "parallel_horizons.hpp"
+#include <basinmesh/parallel.hpp>
 #include "quad_pieces.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
@@ -295,7 +295,7 @@ double OrthogonalityObjective::evaluate(const std::vector<double>& z, std::vecto
   std::vector<double> sums(nh, 0.0);
   std::vector<std::uint8_t> folds(nh, 0);
   if (g) g->assign(z.size(), 0.0);
-  smoothing::parallel_horizons(nh, weights_.threads, [&](std::size_t h) {
+  parallel_for(nh, weights_.threads, [&](std::size_t h) {
     sums[h] = corner_sum(h, z, g, true);  // each horizon writes only its own variables
     folds[h] = !std::isfinite(sums[h]) || !admissible_cells(h, z);
   });

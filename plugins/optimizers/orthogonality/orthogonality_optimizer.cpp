@@ -1,8 +1,8 @@
 #include "orthogonality_optimizer.hpp"
 
+#include <basinmesh/parallel.hpp>
 #include "horizon_plan.hpp"
 #include "orthogonality_objective.hpp"
-#include "parallel_horizons.hpp"
 #include "worst_quads.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
@@ -116,14 +116,13 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
              std::vector<std::unique_ptr<smoothing::HorizonPlan>>& plans, OrthogonalityReport& report) {
   const std::size_t nh = out.horizons.size();
   std::vector<std::vector<double>> quality(nh);
-  smoothing::parallel_horizons(nh, settings.threads,
-                               [&](std::size_t h) { quality[h] = whole_quad_orthogonality(out, out.horizons[h]); });
+  parallel_for(nh, settings.threads,
+               [&](std::size_t h) { quality[h] = whole_quad_orthogonality(out, out.horizons[h]); });
   double worst = 1;
   for (const auto& q : quality) worst = std::min(worst, *std::min_element(q.begin(), q.end()));
   const double held = worst + kHeldMargin * (1 - worst);
   std::vector<std::vector<std::uint8_t>> free(nh);
-  smoothing::parallel_horizons(nh, settings.threads,
-                               [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
+  parallel_for(nh, settings.threads, [&](std::size_t h) { free[h] = free_nodes(out, h, quality[h], held, settings); });
   OrthogonalityObjective objective(
       out, free,
       {settings.exponent, settings.epsilon, settings.verticality, settings.stiffness, settings.threads,
@@ -144,7 +143,7 @@ void descend(GridStack& out, const OrthogonalitySettings& settings, const Measur
   };
   auto land = [&](const std::vector<double>& z, bool move) {
     std::vector<std::size_t> kept(nh, 0);
-    smoothing::parallel_horizons(nh, settings.threads, [&](std::size_t h) {
+    parallel_for(nh, settings.threads, [&](std::size_t h) {
       if (first[h] == first[h + 1]) return;
       if (!plans[h]) plans[h] = std::make_unique<smoothing::HorizonPlan>(out.unfolded->horizons[h]);
       HorizonGrid& g = out.horizons[h];

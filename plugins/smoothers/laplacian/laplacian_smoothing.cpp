@@ -1,8 +1,8 @@
 #include "laplacian_smoothing.hpp"
 
+#include <basinmesh/parallel.hpp>
 #include "horizon_plan.hpp"
 #include "horizon_system.hpp"
-#include "parallel_horizons.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,7 +72,7 @@ GridStack smooth_laplacian(const GridStack& grids, const SmoothSettings& setting
   const std::size_t nh = out.horizons.size();
   std::vector<SmoothReport> reports(nh);
   const LargeBlockReuse reuse;  // each thread's horizons after its first take the pages it freed
-  parallel_horizons(nh, settings.threads, [&](std::size_t h) {
+  parallel_for(nh, settings.threads, [&](std::size_t h) {
     HorizonSmoother smoother(out, grids.unfolded->horizons[h], settings);
     reports[h] = smoother.run(out.horizons[h]);
   });

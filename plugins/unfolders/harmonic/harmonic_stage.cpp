@@ -32,6 +32,7 @@ class HarmonicUnfolder final : public Stage {
   void run(RunContext& ctx) override {
     const auto start = std::chrono::steady_clock::now();
     HarmonicSettings settings;
+    settings.threads = ctx.threads();
     settings.shared_fault_paths = ctx.params().string("fault_paths") == "shared";
     const auto model = ctx.in<BasinModel>("model");
     auto unfolded = unfold_harmonic(model, settings, [&](double f) {

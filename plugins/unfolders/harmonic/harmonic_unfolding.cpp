@@ -4,10 +4,13 @@
 #include "mean_value_embedding.hpp"
 #include "projected_embedding.hpp"
 
+#include <basinmesh/parallel.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -286,7 +289,9 @@ UnfoldedModel unfold_harmonic(const std::shared_ptr<const BasinModel>& model, co
   const double steps = settings.shared_fault_paths ? 2.0 * static_cast<double>(nh) : static_cast<double>(nh);
 
   std::vector<Work> work(nh);
-  for (std::size_t k = 0; k < nh; ++k) {
+  std::mutex reporting;
+  std::size_t unfolded = 0;
+  parallel_for(nh, settings.threads, [&](std::size_t k) {
     Work& w = work[k];
     w.where = "horizon " + model->horizons[k].name;
     w.sewn = sew_horizon(model->horizons[k], w.where, fault_names);
@@ -308,8 +313,9 @@ UnfoldedModel unfold_harmonic(const std::shared_ptr<const BasinModel>& model, co
       place_border(w, anchors, fixed);
       embed(w, fixed, "", false);
     }
-    if (progress) progress(static_cast<double>(k + 1) / steps);
-  }
+    const std::lock_guard<std::mutex> lock(reporting);
+    if (progress) progress(static_cast<double>(++unfolded) / steps);
+  });
 
   if (settings.shared_fault_paths) {
     // Orient every trace of a fault like its first one, then average them.

@@ -17,6 +17,7 @@ struct HarmonicSettings {
   // unfolders.projection: each horizon's plan view, its fault gaps closed (projected_embedding.hpp),
   // its border where it stands on the box, instead of the mean-value flattening.
   bool projection = false;
+  int threads = 1;  // horizons flattened at once
 };
 
 using Progress = std::function<void(double)>;

@@ -25,6 +25,7 @@ class ProjectionUnfolder final : public Stage {
 
   void run(RunContext& ctx) override {
     HarmonicSettings settings;
+    settings.threads = ctx.threads();
     settings.projection = true;
     auto unfolded = unfold_harmonic(ctx.in<BasinModel>("model"), settings, [&](double f) {
       ctx.check_cancelled();

@@ -31,13 +31,14 @@ BASINMESH_API double quad_orthogonality(const std::array<Vec3, 4>& corners);
 // Every cell's volume summed, and the cells from `first` on checked: a positive scaled Jacobian,
 // else std::invalid_argument "layer L: a T would be inverted (scaled Jacobian s) at (x, y, z);
 // nothing was written", L from the mesh's first cell array (the layer). Given the horizons' names (top
-// to bottom), the message starts "between horizons A and B, " (those of layer L).
+// to bottom), the message starts "between horizons A and B, " (those of layer L). On `threads` threads,
+// the same result (the first inverted cell's message, the volume to the bit) whatever their number.
 struct CellsChecked {
   double min_scaled_jacobian = 1;  // of the cells checked
   double volume = 0;               // of every cell
 };
 BASINMESH_API CellsChecked check_cells(const VolumeMesh& mesh, std::size_t first = 0,
-                                       const std::vector<std::string>& horizons = {});
+                                       const std::vector<std::string>& horizons = {}, int threads = 1);
 
 // The faces of a cell type as corner indices in VTK order, each counter-clockwise seen from
 // outside the cell.
