@@ -253,6 +253,39 @@ class Mesher(unittest.TestCase):
         # On the flat box every face is orthogonal: no error at all.
         self.assertLess(metrics["tpfa_flux_error"]["max"], 1e-9)
 
+    def test_quality_floor_counts_as_an_independent_reader_and_refuses_writing_nothing(self):
+        """The sample basin: analyzers.quality's cells under the floor (scaled Jacobian in Verdict's convention,
+        0.05, hexahedra 0.3) are the cells the independent checker finds under it; below_floor: refuse fails the
+        run naming the worst cell, where and why, and the VTU is not written."""
+        import json
+        import numpy as np
+
+        out, report = self.tmp / "sample.vtu", self.tmp / "sample.json"
+        wf = (SOURCE / "workflows" / "cgm.yaml").read_text()
+        wf += f"  report: {{ type: writers.quality, in: {{ report: quality.report }}, params: {{ path: {report} }} }}\n"
+        sample = ("--set", f"read.path={SOURCE / 'share' / 'models' / 'sample-basin.ts'}")
+        r = self.run_text(wf, *sample, "--set", f"write.path={out}")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        mesh = mesh_checker.read_vtu(str(out))
+        under = 0
+        for t in np.unique(mesh.types):
+            cells = np.flatnonzero(mesh.types == t)
+            k = int(mesh.offsets[cells[0] + 1] - mesh.offsets[cells[0]])
+            nodes = mesh.connectivity[mesh.offsets[cells][:, None] + np.arange(k)]
+            sj = mesh_checker.corner_scaled_jacobians(mesh.points[nodes], int(t)).min(axis=1)
+            under += int((sj < (0.3 if int(t) == mesh_checker.HEXAHEDRON else 0.05)).sum())
+        scalars = json.loads(report.read_text())["scalars"]
+        self.assertGreater(under, 0)  # the sample basin's fault cells: what the floor is there to show
+        self.assertEqual(scalars["cells_below_floor"], under)
+        self.assertIn(f"warning: {under} cells under the quality floor (", r.stderr)
+        refused = self.tmp / "refused.vtu"
+        r = self.run_text(wf, *sample, "--set", f"write.path={refused}", "--set", "quality.below_floor=refuse")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertRegex(r.stderr, rf"{under} cells under the quality floor \(.*\); the worst: \w+ \d+ \(layer \d+, "
+                                   r"block \d+, k \d+\) at \(.*\): scaled Jacobian \S+ under the floor 0\.05: .*; "
+                                   r"nothing written")
+        self.assertFalse(refused.exists())
+
     def test_smoothing_keeps_the_mesh_valid_and_the_solvers_agree(self):
         """smoothers.laplacian between map and assemble on modelA2: every weighting gives a valid,
         conforming mesh; conjugate-gradient, multigrid and Gauss-Seidel solves agree with the direct one;

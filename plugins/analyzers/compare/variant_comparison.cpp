@@ -184,7 +184,7 @@ Direction direction_of(std::string_view name) {
     if (name.starts_with(prefix)) return Direction::higher_is_better;
   for (const std::string_view prefix :
        {"column_tilt", "xy_angle_deviation", "face_non_orthogonality", "tpfa_flux_error", "node_to_horizon_distance",
-        "cells_with_scaled_jacobian_below"})
+        "cells_with_scaled_jacobian_below", "cells_below_floor"})
     if (name.starts_with(prefix)) return Direction::lower_is_better;
   if (name == "inverted_cells") return Direction::lower_is_better;
   return Direction::neutral;

@@ -1,4 +1,4 @@
-add_library(basinmesh_quality_core STATIC mesh_quality.cpp surface_distance.cpp)
+add_library(basinmesh_quality_core STATIC mesh_quality.cpp quality_floor.cpp surface_distance.cpp)
 target_include_directories(basinmesh_quality_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_quality_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
 

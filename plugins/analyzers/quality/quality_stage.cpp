@@ -1,5 +1,6 @@
 // analyzers.quality: quality numbers of a volume mesh and/or a grid stack, and the mesh with per-cell arrays.
 #include "mesh_quality.hpp"
+#include "quality_floor.hpp"
 
 #include <basinmesh/plugin.hpp>
 
@@ -8,6 +9,8 @@
 namespace basinmesh::quality {
 
 class QualityAnalyzer final : public Stage {
+  static constexpr std::size_t kNamed = 5;  // the worst cells under the floor named in the log
+
  public:
   static StageDescriptor describe() {
     return StageDescriptor("analyzers.quality", "Quality of a volume mesh and of its grids (docs/DESIGN.md §6)")
@@ -25,7 +28,20 @@ class QualityAnalyzer final : public Stage {
             "distance of every node to its own horizon's triangles. Each "
             "metric is summarised (min, mean, P1, P5, median, fixed-bin histogram); the mesh output is the "
             "input with scaled_jacobian, face_non_orthogonality (the worst of the cell's faces, degrees) and "
-            "tpfa_flux_error (the worst of its faces) cell arrays, for ParaView.")
+            "tpfa_flux_error (the worst of its faces) cell arrays, for ParaView. The cells under the quality floor "
+            "(scaled Jacobian in Verdict's convention, floor and hexahedron_floor) are counted "
+            "(cells_below_floor, per type) and the worst five named: cell, type, layer, block, k, centre, and why "
+            "(a needle, flat or sheared; its thinnest face corner; the surfaces its faces lie on).")
+        .param<double>("floor", 0.05,
+                       "the scaled Jacobian no cell may fall below, in Verdict's convention (each type's regular "
+                       "cell scores 1): the cells under it are counted and the worst named, where and why")
+        .range(-1, 1)
+        .param<double>("hexahedron_floor", 0.3, "the same for hexahedra (the higher of the two applies)")
+        .range(-1, 1)
+        .param<std::string>("below_floor", "report",
+                            "report: warn, naming the worst cells; refuse: the stage fails naming them, so that "
+                            "nothing downstream (the writer) runs")
+        .choices({"report", "refuse"})
         .optional_input<VolumeMesh>("mesh", "a volume mesh")
         .optional_input<GridStack>("grids", "grids mapped to 3D")
         .output<QualityReport>("report", "every metric, per element and summarised")
@@ -42,6 +58,22 @@ class QualityAnalyzer final : public Stage {
       *mesh = *ctx.in<VolumeMesh>("mesh");
       CellQuality per_cell;
       measure_mesh(*mesh, report, per_cell);
+      const Floor floor{ctx.params().real("floor"), ctx.params().real("hexahedron_floor")};
+      const FloorReport under = cells_under_floor(*mesh, per_cell.scaled_jacobian, floor, kNamed);
+      report.scalars["cells_below_floor"] = static_cast<double>(under.below);
+      for (const auto& [type, count] : under.by_type)
+        report.scalars["cells_below_floor." + std::string(to_string(type))] = static_cast<double>(count);
+      if (under.below > 0) {
+        std::string counts;
+        for (const auto& [type, count] : under.by_type)
+          counts += (counts.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(to_string(type));
+        std::string message = std::to_string(under.below) + " cells under the quality floor (" + counts +
+                              "); the worst: " + floor_message(*mesh, under.worst.front(), floor);
+        if (ctx.params().string("below_floor") == "refuse") throw std::invalid_argument(message + "; nothing written");
+        ctx.warn(message);
+        for (std::size_t w = 1; w < under.worst.size(); ++w)
+          ctx.warn("under the floor: " + floor_message(*mesh, under.worst[w], floor));
+      }
       mesh->cell_data.push_back({"scaled_jacobian", 1, std::move(per_cell.scaled_jacobian)});
       mesh->cell_data.push_back({"face_non_orthogonality", 1, std::move(per_cell.face_non_orthogonality)});
       mesh->cell_data.push_back({"tpfa_flux_error", 1, std::move(per_cell.tpfa_flux_error)});
