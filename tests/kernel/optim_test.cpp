@@ -3,8 +3,17 @@
 #include <basinmesh/optim/dual.hpp>
 #include <basinmesh/optim/steepest_descent.hpp>
 
+// GCC 12's -Wuse-after-free fires in Eigen's aligned_free once AutoDiffScalar is inlined here: a false
+// positive in a system header.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuse-after-free"
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+#pragma GCC diagnostic pop
+
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -32,6 +41,89 @@ TEST(Dual, ConstantsCarryNoDerivativeAndSqrtOfZeroIsFinite) {
   EXPECT_EQ(z.v, 0);
   EXPECT_EQ(z.d[1], 0);
   EXPECT_TRUE(D2(1.0) < D2(2.0));
+}
+
+// Every operator and function at once, for any scalar T with the usual overloads.
+template <class T>
+T every_function(const T& x, const T& y, const T& z) {
+  using std::abs, std::acos, std::asin, std::atan, std::atan2, std::cbrt, std::cos, std::cosh, std::exp, std::hypot,
+      std::log, std::log10, std::pow, std::sin, std::sinh, std::sqrt, std::tan, std::tanh;
+  T f = (x * y + 3.0) / (x - z) + sqrt(x * x + y * y) - 2.0 * x + pow(x, 2.5) + exp(y / 3.0) * log(x + 4.0);
+  f += sin(x * z) * cos(y) + tan(0.3 * z) + atan(x - y) + atan2(y, x) + atan2(z, 2.0 * x + 1.0);
+  f += asin(0.2 * y) + acos(0.1 * x) + sinh(0.5 * z) + cosh(0.2 * y) + tanh(x * y) + abs(y - 1.0);
+  f -= 1.0 / (1.0 + x * x) + cbrt(x + 2.0) + log10(z * z + 1.0) + hypot(x, z);
+  f *= 0.5;
+  f /= 1.5 - 0.1 * z;
+  return f;
+}
+
+// A function with only the operations Eigen's AutoDiffScalar has (no atan, cbrt, log10, hypot, ...).
+template <class T>
+T eigen_subset(const T& x, const T& y, const T& z) {
+  using std::atan2, std::cos, std::cosh, std::exp, std::log, std::pow, std::sin, std::sinh, std::sqrt, std::tan,
+      std::abs, std::asin, std::acos, std::tanh;
+  T f = (x * y + 3.0) / (x - z) + sqrt(x * x + y * y) - 2.0 * x + pow(x, 2.5) + exp(y / 3.0) * log(x + 4.0);
+  f += sin(x * z) * cos(y) + tan(0.3 * z) + atan2(y, x) + asin(0.2 * y) + acos(0.1 * x);
+  f += tanh(x * y) + sinh(0.5 * z) + cosh(0.2 * y) + abs(y - 1.0) - 1.0 / (1.0 + x * x);
+  return f;
+}
+
+TEST(Dual, AgreesWithEigensAutoDiffScalarTo1e12) {
+  using E = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+  const double x0 = 0.7, y0 = -0.4, z0 = 1.3;
+  const E ex(x0, 3, 0), ey(y0, 3, 1), ez(z0, 3, 2);
+  const E e = eigen_subset(ex, ey, ez);
+  using D3 = Dual<3>;
+  const D3 d = eigen_subset(D3::variable(x0, 0), D3::variable(y0, 1), D3::variable(z0, 2));
+  EXPECT_NEAR(d.v, e.value(), 1e-12 * std::abs(e.value()));
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(d.d[k], e.derivatives()[k], 1e-12 * std::abs(e.derivatives()[k])) << k;
+}
+
+TEST(Dual, AgreesWithCentralDifferencesOnEveryFunction) {
+  const std::array<double, 3> p{0.7, -0.4, 1.3};
+  using D3 = Dual<3>;
+  const D3 d = every_function(D3::variable(p[0], 0), D3::variable(p[1], 1), D3::variable(p[2], 2));
+  EXPECT_DOUBLE_EQ(d.v, every_function(p[0], p[1], p[2]));
+  for (int k = 0; k < 3; ++k) {
+    const double h = 1e-5;
+    auto at = [&](double step) {
+      auto q = p;
+      q[static_cast<std::size_t>(k)] += step;
+      return every_function(q[0], q[1], q[2]);
+    };
+    // Richardson's fourth-order difference: error O(h^4) ~ 1e-20, rounding ~ 1e-11.
+    const double fd = (8 * (at(h) - at(-h)) - (at(2 * h) - at(-2 * h))) / (12 * h);
+    EXPECT_NEAR(d.d[k], fd, 1e-9 * std::max(1.0, std::abs(fd))) << k;
+  }
+}
+
+TEST(Dual, TheRunTimeSizeGivesTheFixedSizesBitsAndMixesWithConstants) {
+  using D3 = Dual<3>;
+  using DX = Dual<kDynamic, 8>;
+  // Read at run time: the compiler may fold one of the two at compile time, with its own correctly rounded
+  // sin and exp, a bit off the library's.
+  volatile double at[3] = {0.7, -0.4, 1.3};
+  const D3 fixed = every_function(D3::variable(at[0], 0), D3::variable(at[1], 1), D3::variable(at[2], 2));
+  const DX run = every_function(DX::variable(at[0], 0, 3), DX::variable(at[1], 1, 3), DX::variable(at[2], 2, 3));
+  EXPECT_EQ(run.size(), 3);
+  EXPECT_EQ(run.v, fixed.v);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(run.d[k], fixed.d[k]) << k;
+  for (int k = 3; k < 8; ++k) EXPECT_EQ(run.d[k], 0.0) << k;
+  const DX c(2.0);  // a constant: no variables
+  EXPECT_EQ(c.size(), 0);
+  const DX mixed = c * DX::variable(5.0, 1, 2) + c;
+  EXPECT_EQ(mixed.size(), 2);
+  EXPECT_EQ(mixed.v, 12.0);
+  EXPECT_EQ(mixed.d[0], 0.0);
+  EXPECT_EQ(mixed.d[1], 2.0);
+  static_assert(sizeof(DX) <= sizeof(double) * 10 + 8, "inline, nothing on the heap");
+}
+
+TEST(Dual, ComparisonsTakeValuesAndEitherSideMayBeADouble) {
+  const D2 a = D2::variable(1.0, 0), b = D2::variable(2.0, 1);
+  EXPECT_TRUE(a < b && b > a && a <= 1.0 && 2.0 >= b && a == 1.0 && a != b && 0.5 < a);
+  EXPECT_EQ(max(a, b).d[1], 1.0);
+  EXPECT_EQ(min(a, b).d[0], 1.0);
 }
 
 // J(z) = sum_k c_k (z_k - k)^2, minimum at z_k = k; not admissible where z_0 > 0.5.
