@@ -1,6 +1,7 @@
 // The optimisation SDK (Pironneau; docs/REFERENCES.md): forward-mode automatic differentiation and steepest descent
 // with the Armijo rule, against closed forms.
 #include <basinmesh/optim/dual.hpp>
+#include <basinmesh/optim/refined_descent.hpp>
 #include <basinmesh/optim/steepest_descent.hpp>
 
 // GCC 12's -Wuse-after-free fires in Eigen's aligned_free once AutoDiffScalar is inlined here: a false
@@ -13,9 +14,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 namespace basinmesh::optim {
@@ -219,6 +222,114 @@ TEST(SteepestDescent, HoldsAnElementAtItsBoundAndMovesTheRest) {
   EXPECT_EQ(z[0], 0.5);
   EXPECT_NEAR(z[1], 1, 1e-6);
   EXPECT_NEAR(z[2], 2, 1e-6);
+}
+
+}  // namespace
+}  // namespace basinmesh::optim
+
+namespace basinmesh::optim {
+namespace {
+
+// Algorithm 1's test problem: z on the nodes x_i = i h of [0, 1], J_h(z) = h sum (z_i - u_i)^2 +
+// mu h sum ((z_{i+1} - z_i) / h)^2 with u = sin(pi x) + x; its condition number grows as 1/h^2, so a
+// descent on the fine grid alone crawls. The gradient is exact up to 2^-n h cos(3 i + 1) (a solver
+// stopped early); J is +infinity where a node reaches `ceiling`.
+struct Smoothing {
+  double h = 0.125, mu = 0.01, ceiling = 1e9;
+  int start_accuracy = 20;
+  long work = 0;  // nodes touched by gradients: the cost a real solver would pay
+  [[nodiscard]] double u(std::size_t i) const {
+    const double x = static_cast<double>(i) * h;
+    return std::sin(std::numbers::pi * x) + x;
+  }
+  double value(const std::vector<double>& z) const {
+    double j = 0;
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      if (z[i] >= ceiling) return std::numeric_limits<double>::infinity();
+      j += h * (z[i] - u(i)) * (z[i] - u(i));
+      if (i + 1 < z.size()) j += mu * (z[i + 1] - z[i]) * (z[i + 1] - z[i]) / h;
+    }
+    return j;
+  }
+  double gradient(const std::vector<double>& z, int n, std::vector<double>& w) {
+    work += static_cast<long>(z.size());
+    w.assign(z.size(), 0);
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      w[i] += 2 * h * (z[i] - u(i)) + std::ldexp(h, -n) * std::cos(3.0 * static_cast<double>(i) + 1);
+      if (i + 1 < z.size()) {
+        const double d = 2 * mu * (z[i + 1] - z[i]) / h;
+        w[i] -= d;
+        w[i + 1] += d;
+      }
+    }
+    return value(z);
+  }
+  void refine(std::vector<double>& z) {
+    std::vector<double> fine;
+    for (std::size_t i = 0; i + 1 < z.size(); ++i) {
+      fine.push_back(z[i]);
+      fine.push_back(0.5 * (z[i] + z[i + 1]));
+    }
+    fine.push_back(z.back());
+    z.swap(fine);
+    h /= 2;
+  }
+  int accuracy(double) const { return start_accuracy; }
+};
+
+TEST(RefinedDescent, ReachesTheFineGridsMinimumForHalfTheWorkOfTheFineGridAlone) {
+  RefinedDescentSettings s;
+  s.h = 0.125;
+  s.h_min = 1.0 / 128;
+  s.epsilon = 1e-3;
+  s.max_steps = 200000;
+  Smoothing refined;
+  std::vector<double> z(9, 0.0);
+  const RefinedDescentResult r = refined_descent(refined, z, s);
+  ASSERT_EQ(r.levels.size(), 5u);  // h = 1/8, 1/16, 1/32, 1/64, 1/128
+  EXPECT_EQ(z.size(), 129u);
+  for (const auto& level : r.levels) EXPECT_TRUE(level.converged) << level.h;
+  Smoothing fixed;
+  fixed.h = 1.0 / 128;
+  s.h = s.h_min;
+  std::vector<double> zf(129, 0.0);
+  const RefinedDescentResult f = refined_descent(fixed, zf, s);
+  ASSERT_TRUE(f.levels.back().converged);
+  EXPECT_LE(r.levels.back().value, f.levels.back().value + 1e-6);
+  EXPECT_LE(2 * refined.work, fixed.work) << refined.work << " against " << fixed.work;
+}
+
+TEST(RefinedDescent, RaisesTheGradientsAccuracyWhenNoStepDescendsAndStillConverges) {
+  RefinedDescentSettings s;
+  s.h = s.h_min = 1.0 / 16;
+  s.epsilon = 0.05;
+  s.k = 2;
+  s.max_steps = 100000;
+  Smoothing p;
+  p.h = s.h;
+  p.start_accuracy = 0;  // an error as large as the gradient itself near the minimum
+  std::vector<double> z(17, 0.0);
+  const RefinedDescentResult r = refined_descent(p, z, s);
+  ASSERT_EQ(r.levels.size(), 1u);
+  EXPECT_GT(r.levels[0].raises, 0);
+  EXPECT_EQ(r.levels[0].accuracy, 2 * r.levels[0].raises);
+  EXPECT_TRUE(r.levels[0].converged) << r.levels[0].steps << " steps, " << r.levels[0].raises << " raises, |w| "
+                                     << r.levels[0].gradient << ", N " << r.levels[0].accuracy;
+}
+
+TEST(RefinedDescent, NeverAcceptsAnInadmissibleTrial) {
+  RefinedDescentSettings s;
+  s.h = 0.125;
+  s.h_min = 1.0 / 32;
+  s.epsilon = 1e-3;
+  s.rho = 100;  // the first trials overshoot far into the inadmissible set
+  Smoothing p;
+  p.ceiling = 1.2;  // u reaches 1.7: the minimum lies past the ceiling
+  std::vector<double> z(9, 0.0);
+  const RefinedDescentResult r = refined_descent(p, z, s);
+  for (const auto& level : r.levels) EXPECT_TRUE(std::isfinite(level.value));
+  EXPECT_LT(*std::max_element(z.begin(), z.end()), 1.2);
+  EXPECT_GT(r.levels.front().steps, 0);
 }
 
 }  // namespace
