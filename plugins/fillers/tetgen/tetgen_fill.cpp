@@ -57,6 +57,8 @@ class ScratchFolder {
 };
 
 // TetGen ran and failed (an assertion in its boundary recovery, say): what a smaller input may avoid.
+constexpr double kFallbackSeconds = 60;  // the least TetGen's own triangulation of the polygons is given
+
 struct TetgenFailed : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -99,7 +101,8 @@ void run(const std::string& program, const std::vector<std::string>& args, const
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
       throw std::runtime_error("tetgen did not finish within " + std::to_string(static_cast<int>(limit)) +
-                               " s (time_limit)");
+                               " s (time_limit; the fallback on TetGen's own triangles has ten times the first "
+                               "attempt's time, at least 60 s)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -283,10 +286,11 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFace
   const OwnTriangles ours = own_triangles_of(mesh, facets);
   // A surface meshed with TetGen's default tolerance, else with the tighter ones in turn; its
   // polygons (the box sides' pieces) as our triangles (planar_polygon.hpp) or as TetGen cuts them.
-  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool own) {
+  auto mesh_either = [&](const std::vector<std::size_t>& facets_of, const std::string& stem, bool own,
+                         const FillSettings& limits) {
     for (std::size_t t = 0;; ++t) {
       try {
-        return mesh_part(mesh, facets, facets_of, settings, folder.path(),
+        return mesh_part(mesh, facets, facets_of, limits, folder.path(),
                          stem + (own ? "" : "_polygons") + (t > 0 ? "_tight" + std::to_string(t) : ""), t,
                          own ? &ours : nullptr);
       } catch (const TetgenFailed&) {
@@ -296,25 +300,35 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFace
   };
   // Our triangles first, whole then layer by layer; then TetGen's, whole then layer by layer
   // (TetGen 1.5.0 hangs on some of those polygons, and fails on some of our triangles).
+  // TetGen's own triangles get ten times what ours took, at least kFallbackSeconds, within time_limit: where it
+  // hangs (modelA5 at 130 a side), the refusal comes in minutes.
   auto work = [&] {
     for (std::size_t p; (p = next++) < parts.size();) {
       const std::string stem = "bands" + std::to_string(p);
       const auto layers = by_layer(facets, parts[p]);
+      const auto start = std::chrono::steady_clock::now();
+      std::string first;  // why our triangles failed: the refusal says it, not only the fallback's end
       try {
         for (const bool own : {true, false}) {
+          FillSettings limits = settings;
+          if (!own) {
+            const double taken = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            limits.time_limit = std::min(settings.time_limit, std::max(kFallbackSeconds, 10 * taken));
+          }
           try {
-            outputs[p] = {mesh_either(parts[p], stem, own)};
+            outputs[p] = {mesh_either(parts[p], stem, own, limits)};
             if (outputs[p].back().tolerance > 0) ++tight;
             if (!own) ++polygons;
             break;
-          } catch (const TetgenFailed&) {
+          } catch (const TetgenFailed& e) {
+            if (first.empty()) first = e.what();
             if (layers.size() < 2 && !own) throw;
           }
           if (layers.size() < 2) continue;
           try {
             outputs[p].clear();
             for (std::size_t l = 0; l < layers.size(); ++l)
-              outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l), own));
+              outputs[p].push_back(mesh_either(layers[l], stem + "_layer" + std::to_string(l), own, limits));
             ++retried;
             if (!own) ++polygons;
             break;
@@ -322,6 +336,11 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFace
             if (!own) throw;
           }
         }
+      } catch (const std::exception& e) {
+        const std::string what = e.what();
+        errors[p] = first.empty() || what == first
+                        ? std::current_exception()
+                        : std::make_exception_ptr(std::runtime_error(what + "; before that, " + first));
       } catch (...) {
         errors[p] = std::current_exception();
       }
