@@ -114,8 +114,7 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   double extent = 0;
   for (const auto& g : grids.horizons)
     for (const auto& p : g.xyz) extent = std::max({extent, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
-  std::optional<PointIndex> points(std::in_place, grids, mesh, 1e-9 * extent);  // let go once the cells hold ids
-  const PointIndex& index = *points;
+  const PointIndex index(grids, mesh, 1e-9 * extent);
   const std::size_t nh = grids.horizons.size();
   const std::size_t nf = model.faults.size();
 
@@ -272,7 +271,6 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   BandSurface surface = banded
                             ? band_surface(grids, index, faults, bands, halved, sublayers ? &*sublayers : nullptr, mesh)
                             : BandSurface{};
-  points.reset();
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
   if (banded) add_band_pyramids(surface, sublayers ? &*sublayers : nullptr, mesh);
   remove_unused_points(mesh, surface.facets);
