@@ -203,7 +203,7 @@ def two_point_flux_errors(mesh):
     (0 when one is not positive). The independent reading of analyzers.quality's tpfa_flux_error."""
     pts, types, off, con = mesh.points, mesh.types, mesh.offsets, mesh.connectivity
     centre = np.zeros((len(types), 3))
-    rows, cells, polygons = [], [], []
+    rows, cells = [], []
     for t in np.unique(types):
         t = int(t)
         ids = np.flatnonzero(types == t)
@@ -218,8 +218,8 @@ def two_point_flux_errors(mesh):
             cells.append(ids)
     rows, cells = np.concatenate(rows), np.concatenate(cells)
     key = np.sort(rows, axis=1)
-    group, count, order, starts = _group_rows(key)
-    pair = starts[count[np.arange(len(starts))] == 2]
+    _, count, order, starts = _group_rows(key)
+    pair = starts[count == 2]
     a, b = order[pair], order[pair + 1]  # the two sides of each interior face
     poly = rows[a]
     quad = poly[:, 3] >= 0

@@ -4,6 +4,7 @@
 
 #include <basinmesh/data/cell_geometry.hpp>
 #include <basinmesh/data/grid_quality.hpp>
+#include <basinmesh/data/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -17,14 +18,7 @@ namespace {
 
 constexpr double kDegree = 180.0 / std::numbers::pi;
 
-Vec3 point(const VolumeMesh& m, std::int64_t id) {
-  const auto o = static_cast<std::size_t>(id) * 3;
-  return {m.points[o], m.points[o + 1], m.points[o + 2]};
-}
-
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+using vec3::dot, vec3::minus, vec3::norm;
 
 // An interior face seen from the first of its two cells: Newell's normal (outward from that cell, twice
 // the area) and the mean of its nodes.
@@ -79,7 +73,7 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
     Vec3 mid{0, 0, 0};
     for (int q = 0; q < k; ++q) {
       corners[static_cast<std::size_t>(q)] =
-          point(mesh, mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);
+          mesh.point(mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);
       for (int d = 0; d < 3; ++d) mid[d] += corners[static_cast<std::size_t>(q)][d] / k;
     }
     centre[c] = mid;
@@ -124,7 +118,7 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
       Vec3 mid{0, 0, 0}, normal{0, 0, 0};
       for (const int q : face) ids.push_back(mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c] + q)]);
       for (std::size_t q = 0; q < ids.size(); ++q) {  // Newell's normal: any planar-ish polygon, twice its area
-        const Vec3 a = point(mesh, ids[q]), b = point(mesh, ids[(q + 1) % ids.size()]);
+        const Vec3 a = mesh.point(ids[q]), b = mesh.point(ids[(q + 1) % ids.size()]);
         normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
         normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
         normal[2] += (a[0] - b[0]) * (a[1] + b[1]);

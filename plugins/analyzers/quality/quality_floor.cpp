@@ -1,6 +1,7 @@
 #include "quality_floor.hpp"
 
 #include <basinmesh/data/cell_geometry.hpp>
+#include <basinmesh/data/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -12,12 +13,7 @@
 namespace basinmesh::quality {
 namespace {
 
-Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
+using vec3::cross, vec3::dot, vec3::minus, vec3::norm;
 
 using FaceKey = std::vector<std::int64_t>;  // sorted node ids
 
@@ -39,7 +35,7 @@ std::string why(const VolumeMesh& mesh, std::size_t c, const std::map<FaceKey, s
   const int n = node_count(type);
   double shortest = std::numeric_limits<double>::max(), longest = 0, flat = std::numeric_limits<double>::max();
   double thinnest = 180;  // the smallest corner angle of any face, degrees
-  std::string thinnest_on, surfaces;
+  std::string surfaces;
   std::set<std::int32_t> seen;
   for (const auto& face : cell_faces(type)) {
     const std::size_t m = face.size();
@@ -124,7 +120,7 @@ FloorReport cells_under_floor(const VolumeMesh& mesh, const std::vector<double>&
     const auto type = static_cast<CellType>(mesh.cell_types[c]);
     double sj = verdict_scaled_jacobian(type, scaled_jacobian[c]);
     if (type == CellType::pyramid) sj = std::min(sj, apex_scaled_jacobian(mesh, c));
-    if (!(sj < (type == CellType::hexahedron ? std::max(floor.cell, floor.hexahedron) : floor.cell))) continue;
+    if (!(sj < floor.of(type))) continue;
     ++out.below;
     ++out.by_type[type];
     under.emplace_back(sj, c);
@@ -155,8 +151,7 @@ std::string floor_message(const VolumeMesh& mesh, const FloorCell& cell, const F
   char head[240];
   std::snprintf(head, sizeof head, "%s %zu%s at (%.6g, %.6g, %.6g): scaled Jacobian %.3g under the floor %.3g: ",
                 std::string(to_string(cell.type)).c_str(), cell.cell, labels.c_str(), cell.centre[0], cell.centre[1],
-                cell.centre[2], cell.scaled_jacobian,
-                cell.type == CellType::hexahedron ? std::max(floor.cell, floor.hexahedron) : floor.cell);
+                cell.centre[2], cell.scaled_jacobian, floor.of(cell.type));
   return head + cell.why;
 }
 

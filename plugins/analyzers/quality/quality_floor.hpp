@@ -5,6 +5,7 @@
 // taken as the corner of the four tetrahedra that meet there, as Verdict does).
 #include <basinmesh/data/volume_mesh.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -15,6 +16,10 @@ namespace basinmesh::quality {
 struct Floor {
   double cell = 0.05;       // every cell
   double hexahedron = 0.3;  // hexahedra
+  // The floor a cell of this type must stay above: a hexahedron has both.
+  [[nodiscard]] double of(CellType type) const {
+    return type == CellType::hexahedron ? std::max(cell, hexahedron) : cell;
+  }
 };
 
 // Our sign-exact corner value (basinmesh/data/cell_geometry.hpp) in Verdict's scale.

@@ -1,5 +1,7 @@
 #include "surface_distance.hpp"
 
+#include <basinmesh/data/vec3.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,15 +9,14 @@
 namespace basinmesh::quality {
 namespace {
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+using vec3::dot, vec3::minus;
 
 // The point of triangle abc nearest p (Ericson, Real-Time Collision Detection, 5.1.5).
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const Vec3 ab = minus(b, a), ac = minus(c, a), ap = minus(p, a);
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);
   if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = sub(p, b);
+  const Vec3 bp = minus(p, b);
   const double d3 = dot(ab, bp), d4 = dot(ac, bp);
   if (d3 >= 0 && d4 <= d3) return b;
   const auto along = [](const Vec3& o, const Vec3& d, double t) {
@@ -23,13 +24,13 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   };
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0) return along(a, ab, d1 / (d1 - d3));
-  const Vec3 cp = sub(p, c);
+  const Vec3 cp = minus(p, c);
   const double d5 = dot(ab, cp), d6 = dot(ac, cp);
   if (d6 >= 0 && d5 <= d6) return c;
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return along(a, ac, d2 / (d2 - d6));
   const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return along(b, sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return along(b, minus(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
   const double denom = va + vb + vc;
   if (!(std::abs(denom) > 0)) return a;  // degenerate triangle: its vertices were tried above
   const double v = vb / denom, w = vc / denom;

@@ -367,19 +367,15 @@ ConformityReport emit_cells(const std::vector<ColumnCell>& cells,
     }
     if (!split) {
       if (m == 4) {
-        out.cell(CellType::hexahedron, {d[0], d[1], d[2], d[3], u[0], u[1], u[2], u[3]}, c);
-        out.face({d[0], d[1], d[2], d[3]}, below);
-        out.face({u[0], u[1], u[2], u[3]}, above);
+        emit_hexahedron(c, mesh);
+        ++out.report.hexahedra;
       } else {
         out.cell(CellType::wedge, {d[0], d[2], d[1], u[0], u[2], u[1]}, c);
         out.face({d[0], d[1], d[2]}, below);
         out.face({u[0], u[1], u[2]}, above);
+        for (int e = 0; e < m; ++e) out.face({d[e], d[(e + 1) % m], u[(e + 1) % m], u[e]}, c.side_tag[e]);
       }
-      for (int e = 0; e < m; ++e) {
-        const int f = (e + 1) % m;
-        out.face({d[e], d[f], u[f], u[e]}, c.side_tag[e]);
-        if (c.side_fault[e] >= 0) ++out.report.fault_faces;
-      }
+      for (int e = 0; e < m; ++e) out.report.fault_faces += c.side_fault[e] >= 0 ? 1 : 0;
       continue;
     }
     ++out.report.split_cells;

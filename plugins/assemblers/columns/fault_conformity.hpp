@@ -52,8 +52,9 @@ using FaceKey = std::array<std::int64_t, 4>;  // a quad's point ids, sorted
 // The mesh's first three cell arrays, layer, block and k, made when the mesh has none.
 std::array<std::vector<double>*, 3> column_arrays(VolumeMesh& mesh);
 
-// A column cell that touches no fault (none of its corners on a fault's edge, one cell in its layer): its
-// hexahedron and tagged faces appended as emit_cells would, the cell arrays continued.
+// A four-corner column cell kept whole: its hexahedron and its tagged faces (bottom, top, sides) appended,
+// the cell arrays continued. The assembler writes the cells no fault touches with it at once; emit_cells,
+// the ones nothing cuts.
 void emit_hexahedron(const ColumnCell& cell, VolumeMesh& mesh);
 
 // Appends every cell to the mesh (continuing the cell arrays layer, block and k) and the

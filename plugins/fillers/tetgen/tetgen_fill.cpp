@@ -56,9 +56,10 @@ class ScratchFolder {
   fs::path path_;
 };
 
-// TetGen ran and failed (an assertion in its boundary recovery, say): what a smaller input may avoid.
-constexpr double kFallbackSeconds = 60;  // the least TetGen's own triangulation of the polygons is given
+// The least time TetGen's own triangulation of the polygons, the last fallback, is given.
+constexpr double kFallbackSeconds = 60;
 
+// TetGen ran and failed (an assertion in its boundary recovery, say): what a smaller input may avoid.
 struct TetgenFailed : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -102,7 +103,8 @@ void run(const std::string& program, const std::vector<std::string>& args, const
       ::waitpid(pid, &status, 0);
       throw std::runtime_error("tetgen did not finish within " + std::to_string(static_cast<int>(limit)) +
                                " s (time_limit; the fallback on TetGen's own triangles has ten times the first "
-                               "attempt's time, at least 60 s)");
+                               "attempt's time, at least " +
+                               std::to_string(static_cast<int>(kFallbackSeconds)) + " s)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
@@ -298,10 +300,9 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFace
       }
     }
   };
-  // Our triangles first, whole then layer by layer; then TetGen's, whole then layer by layer
-  // (TetGen 1.5.0 hangs on some of those polygons, and fails on some of our triangles).
-  // TetGen's own triangles get ten times what ours took, at least kFallbackSeconds, within time_limit: where it
-  // hangs (modelA5 at 130 a side), the refusal comes in minutes.
+  // Our triangles first, whole then layer by layer; then TetGen's, whole then layer by layer. TetGen 1.5.0
+  // fails on some of our triangles and hangs on some of its own: those get ten times what ours took, at least
+  // kFallbackSeconds, within time_limit, so that a refusal comes in minutes (modelA5 at 130 a side).
   auto work = [&] {
     for (std::size_t p; (p = next++) < parts.size();) {
       const std::string stem = "bands" + std::to_string(p);

@@ -482,7 +482,6 @@ FollowSolver follow_solver(const GridStack& grids, const HorizonGrid& g, const s
 
 void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where,
                         const FollowSolver& solver) {
-  if (g.uv == coons.uv) return;  // nothing moved (no fault on this horizon): the Coons grid stands
   const std::uint32_t ni = grids.ni, nj = grids.nj;
   // The border counter-clockwise from SW.
   std::vector<std::size_t> loop;
@@ -741,16 +740,21 @@ GridStack match_once(const GridStack& grids, const MatchSettings& settings, Matc
       if (!same) runs.push_back(h);
     }
     runs.push_back(count);
-    // One Laplacian per run in which a grid moved, factorised side by side; then every grid follows.
+    // One Laplacian per run in which a grid moved, factorised side by side; then every grid that moved
+    // follows (one with no fault keeps its Coons nodes).
+    std::vector<std::uint8_t> moved(count);
+    for (std::size_t h = 0; h < count; ++h) moved[h] = out.horizons[h].uv != grids.horizons[h].uv;
     std::vector<FollowSolver> solvers(runs.size() - 1);
     parallel_for(solvers.size(), settings.threads, [&](std::size_t r) {
-      for (std::size_t h = runs[r]; h < runs[r + 1]; ++h)
-        if (out.horizons[h].uv != grids.horizons[h].uv) {
-          solvers[r] = follow_solver(out, out.horizons[h], where(h));
-          return;
-        }
+      const auto first = std::find(moved.begin() + static_cast<std::ptrdiff_t>(runs[r]),
+                                   moved.begin() + static_cast<std::ptrdiff_t>(runs[r + 1]), 1);
+      if (first != moved.begin() + static_cast<std::ptrdiff_t>(runs[r + 1])) {
+        const auto h = static_cast<std::size_t>(first - moved.begin());
+        solvers[r] = follow_solver(out, out.horizons[h], where(h));
+      }
     });
     parallel_for(count, settings.threads, [&](std::size_t h) {
+      if (!moved[h]) return;
       const auto r = static_cast<std::size_t>(std::upper_bound(runs.begin(), runs.end(), h) - runs.begin()) - 1;
       follow_moved_nodes(out, grids.horizons[h], out.horizons[h], where(h), solvers[r]);
     });
