@@ -24,18 +24,3 @@ set_tests_properties(py_layers_models PROPERTIES LABELS no_sanitizer)
 # conforming and of its exact volume, or is refused naming the place. Release speed only: two minutes.
 basinmesh_add_python_test(random_basins mesher/random_basins_test.py)
 set_tests_properties(py_random_basins PROPERTIES LABELS no_sanitizer TIMEOUT 900)
-# The assembler's geometry: the apex of a column cell cut from one point (the deepest point of
-# its kernel), what the bands' pyramids must not cross, cells that overlap, and the box sides'
-# polygons cut into triangles.
-basinmesh_add_gtest(assembly_geometry SOURCES cell_kernel_test.cpp cell_overlap_test.cpp planar_polygon_test.cpp
-                    triangle_obstacles_test.cpp LIBRARIES basinmesh_assembly_core basinmesh_fill_core)
-# Faults that meet: a horizon built by hand and modelA5's, where f3 ends on f1, sewn and flattened
-# one-to-one, and f3's grid chains ending on f1's.
-basinmesh_add_gtest(fault_junction SOURCES horizon_sewing_test.cpp fault_junction_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core
-                    basinmesh_coons_core basinmesh_match_core basinmesh_map_core)
-# unfolders.projection: the plan view of each horizon, its fault gaps closed.
-basinmesh_add_gtest(projection_unfolding SOURCES projection_unfolding_test.cpp LIBRARIES basinmesh_unfold_core
-                    basinmesh_gocad_core)
-# matchers.nearest's local refinement: grid lines inserted through one cell of every horizon.
-basinmesh_add_gtest(grid_refinement SOURCES grid_refinement_test.cpp LIBRARIES basinmesh_unfold_core basinmesh_gocad_core
-                    basinmesh_coons_core basinmesh_match_core)

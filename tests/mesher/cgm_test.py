@@ -374,7 +374,7 @@ class Mesher(unittest.TestCase):
 
     def test_models_the_mesher_cannot_handle_yet_are_refused_clearly(self):
         cases = {
-            # f3 ends on f1: sewn, flattened and matched (test_fault_junction). With the default placement
+            # f3 ends on f1: sewn, flattened and matched (test_fault_junction in tests/unfolders). With the default placement
             # the junction moves 3 km along f1 between horizons, which one grid line cannot follow.
             "modelA5": (["--set", "match.placement=shared"], "stage 'match' (matchers.nearest) failed: horizon "
                         "box_top: following the shared fault chains folds quad", "try other cells, or placement: "

@@ -27,6 +27,21 @@ struct FaultSurface {
   std::size_t tip_points = 0;  // points added on the faults' tip lines
 };
 
+// Its steps:
+// - per fault, per end of its lips (front, back): the fault it ends on there, or -1;
+std::vector<std::array<std::int32_t, 2>> fault_hosts(const FaultLips& lips);
+// - two chains zipped into triangles along the strike, from p[x] and q[y] to p[p_end] and
+//   q[q_end], given their points' strike positions: corners index p (0, 1, ...) or q (-1, -2,
+//   ...), each triangle an edge of one chain and a point of the other, in strike order;
+std::vector<std::array<std::int32_t, 3>> zip_by_strike(const std::vector<double>& p, const std::vector<double>& q,
+                                                       std::size_t x, std::size_t p_end, std::size_t y,
+                                                       std::size_t q_end);
+// - triangles with an edge (u, v) that holds further points (in order from u) split in a fan
+//   from the opposite corner through them.
+std::vector<FaultSurface::Triangle> split_on_edges(
+    const std::vector<FaultSurface::Triangle>& triangles,
+    const std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::int64_t>>& points);
+
 // Adds the crossing points to the mesh. Throws std::invalid_argument for a lip that turns back
 // along the strike or lips of one side that cross (horizons that cross).
 FaultSurface rebuild_faults(const GridStack& grids, const FaultLips& lips, VolumeMesh& mesh);
