@@ -11,6 +11,7 @@
 #include <basinmesh/data/volume_mesh.hpp>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -42,6 +43,18 @@ using WallKey = std::pair<std::size_t, std::size_t>;  // the wall's two grid nod
 
 // Every fault wall's rungs: the top and bottom edges of the cells beside it, each once.
 std::map<WallKey, std::vector<Rung>> wall_rungs(const std::vector<ColumnCell>& cells);
+
+// A wall's rungs sorted from the top down by the heights z gives their points. Throws
+// std::invalid_argument where two rungs cross between the wall's nodes (the throw changes by more
+// than a layer there).
+void sort_rungs(std::vector<Rung>& list, const std::function<double(std::int64_t)>& z);
+
+// A fault face's piece between two pillars, its points on the left and on the right pillar, as
+// triangles listed outward: the strip zipped from the top down, the higher next point first
+// (`higher` orders the points, ties broken alike on both sides of the wall), so the cells on
+// both sides cut it alike.
+std::vector<std::array<std::int64_t, 3>> zip_pillars(std::vector<std::int64_t> left, std::vector<std::int64_t> right,
+                                                     const std::function<bool(std::int64_t, std::int64_t)>& higher);
 
 using FaceKey = std::array<std::int64_t, 4>;  // a quad's point ids, sorted
 [[nodiscard]] FaceKey face_key(std::array<std::int64_t, 4> q);
