@@ -436,53 +436,72 @@ FaultBands find_fault_bands(const GridStack& grids, const FaultLips& lips, const
   return bands;
 }
 
-BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultSurface& faults,
-                         const FaultBands& bands, const std::vector<std::uint8_t>& halved, SubLayerPoints* sublayers,
-                         VolumeMesh& mesh) {
-  BandSurface out;
-  Surface surface(mesh, out);
-  const std::size_t nh = grids.horizons.size(), nf = grids.model->faults.size();
-  const auto ni = grids.ni, nj = grids.nj;
-  auto in_band = [&](std::size_t layer, std::uint32_t i, std::uint32_t j) {
-    return layer < nh - 1 && i + 1 < ni && j + 1 < nj && bands.contains(layer, grids.node(i, j));
-  };
-  // A column cell's vertical edge: its top, the points that divide it, its bottom.
-  auto vertical_edge = [&](std::int32_t layer, std::int64_t up, std::int64_t down) {
-    return sublayers ? sublayers->chain(layer, up, down) : std::vector<std::int64_t>{up, down};
-  };
+namespace {
 
-  // The faults first, so that the pyramids on the faces shared with the column cells avoid them.
-  for (const auto& [u, v, x] : faults.splits) surface.split_edge(u, v, x);
-  {
-    std::vector<std::array<std::int64_t, 3>> triangles;
-    for (const auto& t : faults.triangles)
-      if (const auto& c = t.corners; c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) triangles.push_back(c);
-    surface.avoid(TriangleObstacles(mesh, triangles));
+// Builds the closed surface around the fault bands, part by part.
+class BandSurfaceBuilder {
+ public:
+  BandSurfaceBuilder(const GridStack& grids, const PointIndex& index, const FaultSurface& faults,
+                     const FaultBands& bands, const std::vector<std::uint8_t>& halved, SubLayerPoints* sublayers,
+                     VolumeMesh& mesh)
+      : grids_(grids),
+        index_(index),
+        faults_(faults),
+        bands_(bands),
+        halved_(halved),
+        sublayers_(sublayers),
+        mesh_(mesh),
+        surface_(mesh, out_),
+        nh_(grids.horizons.size()),
+        nf_(grids.model->faults.size()) {}
+
+  BandSurface build() {
+    add_fault_obstacles();
+    for (std::size_t h = 0; h < nh_; ++h) add_horizon_faces(h);
+    for (std::size_t k = 0; k + 1 < nh_; ++k) add_column_faces(k);
+    add_fault_triangles();
+    add_box_sides();
+    return std::move(out_);
   }
 
-  // Horizon faces over the bands: the horizon's own diagonal wall cuts a quad, else the column
+ private:
+  [[nodiscard]] bool in_band(std::size_t layer, std::uint32_t i, std::uint32_t j) const {
+    return layer < nh_ - 1 && i + 1 < grids_.ni && j + 1 < grids_.nj && bands_.contains(layer, grids_.node(i, j));
+  }
+  // A column cell's vertical edge: its top, the points that divide it, its bottom.
+  std::vector<std::int64_t> vertical_edge(std::int32_t layer, std::int64_t up, std::int64_t down) {
+    return sublayers_ ? sublayers_->chain(layer, up, down) : std::vector<std::int64_t>{up, down};
+  }
+
+  // The faults first, so that the pyramids on the faces shared with the column cells avoid them.
+  void add_fault_obstacles() {
+    for (const auto& [u, v, x] : faults_.splits) surface_.split_edge(u, v, x);
+    std::vector<std::array<std::int64_t, 3>> triangles;
+    for (const auto& t : faults_.triangles)
+      if (const auto& c = t.corners; c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) triangles.push_back(c);
+    surface_.avoid(TriangleObstacles(mesh_, triangles));
+  }
+
+  // Horizon h's faces over the bands: the horizon's own diagonal wall cuts a quad, else the column
   // cells' halving; a band below labels the region under the face.
-  for (std::size_t h = 0; h < nh; ++h) {
-    const HorizonGrid& g = grids.horizons[h];
-    for (std::uint32_t j = 0; j + 1 < nj; ++j)
-      for (std::uint32_t i = 0; i + 1 < ni; ++i) {
+  void add_horizon_faces(std::size_t h) {
+    const HorizonGrid& g = grids_.horizons[h];
+    for (std::uint32_t j = 0; j + 1 < grids_.nj; ++j)
+      for (std::uint32_t i = 0; i + 1 < grids_.ni; ++i) {
         const bool above = h > 0 && in_band(h - 1, i, j), below = in_band(h, i, j);
         if (!above && !below) continue;
-        surface.in_layers(above ? static_cast<std::int32_t>(h) - 1 : -1, below ? static_cast<std::int32_t>(h) : -1);
-        const std::size_t q = grids.node(i, j);
-        const bool column_neighbour = (h > 0 && !above) || (h + 1 < nh && !below);
+        surface_.in_layers(above ? static_cast<std::int32_t>(h) - 1 : -1, below ? static_cast<std::int32_t>(h) : -1);
+        const std::size_t q = grids_.node(i, j);
+        const bool column_neighbour = (h > 0 && !above) || (h + 1 < nh_ && !below);
         std::uint8_t cut = g.edge_fault[q][kDiagonal] >= 0       ? 1
                            : g.edge_fault[q][kAntiDiagonal] >= 0 ? 2
-                           : column_neighbour                    ? halved[q]
+                           : column_neighbour                    ? halved_[q]
                                                                  : 3;
-        if (cut == 3) {  // only bands meet it: the diagonal whose two triangles are the fuller in plan
+        if (cut == 3) {  // only bands meet it
           std::array<Vec3, 4> c{};
           for (int k = 0; k < 4; ++k)
-            c[k] = surface.point(index.id(h, i + kWhole[k].di, j + kWhole[k].dj, kWhole[k].sector));
-          auto area = [&](int a, int b, int d) {
-            return (c[b][0] - c[a][0]) * (c[d][1] - c[a][1]) - (c[b][1] - c[a][1]) * (c[d][0] - c[a][0]);
-          };
-          cut = std::min(area(0, 1, 2), area(0, 2, 3)) >= std::min(area(0, 1, 3), area(1, 2, 3)) ? 1 : 2;
+            c[k] = surface_.point(index_.id(h, i + kWhole[k].di, j + kWhole[k].dj, kWhole[k].sector));
+          cut = fuller_diagonal(c);
         }
         std::vector<Part> parts{kWhole};
         if (cut == 1) parts.assign(kDiagonalHalves.begin(), kDiagonalHalves.end());
@@ -490,57 +509,64 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
         for (const Part& part : parts) {
           const int m = parts.size() == 1 ? 4 : 3;
           std::array<std::int64_t, 4> ring{};
-          for (int c = 0; c < m; ++c) ring[c] = index.id(h, i + part[c].di, j + part[c].dj, part[c].sector);
-          const std::size_t n0 = grids.node(i + part[0].di, j + part[0].dj);
+          for (int c = 0; c < m; ++c) ring[c] = index_.id(h, i + part[c].di, j + part[c].dj, part[c].sector);
+          const std::size_t n0 = grids_.node(i + part[0].di, j + part[0].dj);
           const std::int32_t block =
-              copy_block(g, n0, node_copy(grids, g, i + part[0].di, j + part[0].dj, part[0].sector));
+              copy_block(g, n0, node_copy(grids_, g, i + part[0].di, j + part[0].dj, part[0].sector));
           const auto tag = static_cast<std::int32_t>(h);
           const bool emit = h == 0 || above;
           const std::int32_t labels = below ? static_cast<std::int32_t>(h) : -1;
           if (m == 4 && column_neighbour) {
-            // The band's side of the face: along its normal, up for a band above, down for one
-            // below. (Towards the same quad on the band's other horizon, as before, can point
-            // sideways where that quad's corners are copies across a fault: on modelA4 at
-            // 200 x 200 a pyramid stood 3 m on the wrong side of its face.)
-            const std::size_t other = below ? h + 1 : h - 1;
-            Vec3 centre{0, 0, 0};
-            double shortest = std::numeric_limits<double>::max();
-            for (int c = 0; c < 4; ++c) {
-              const Vec3 o = surface.point(index.id(other, i + kWhole[c].di, j + kWhole[c].dj, kWhole[c].sector));
-              const Vec3 a = surface.point(ring[c]), b = surface.point(ring[(c + 1) % 4]);
-              shortest = std::min({shortest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
-                                   std::hypot(o[0] - a[0], o[1] - a[1], o[2] - a[2])});
-              for (int d = 0; d < 3; ++d) centre[d] += a[d] / 4;
-            }
-            const Vec3 p0 = surface.point(ring[0]), p1 = surface.point(ring[1]);
-            const Vec3 p2 = surface.point(ring[2]), p3 = surface.point(ring[3]);
-            const Vec3 u{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]}, v{p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]};
-            Vec3 normal{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-            const double sign = (normal[2] < 0) == below ? 1.0 : -1.0;  // towards the band
-            const double length = std::hypot(normal[0], normal[1], normal[2]);
-            const Vec3 inside{centre[0] + sign * normal[0] / length * shortest,
-                              centre[1] + sign * normal[1] / length * shortest,
-                              centre[2] + sign * normal[2] / length * shortest};
-            const HorizonGrid& upper = grids.horizons[below ? h : h - 1];
+            const HorizonGrid& upper = grids_.horizons[below ? h : h - 1];
             const std::int32_t band_block =
-                below ? block : copy_block(upper, q, node_copy(grids, upper, i, j, kWhole[0].sector));
-            surface.add_shared_quad(ring, inside, kPyramidDepth * shortest,
-                                    static_cast<std::int32_t>(below ? h : h - 1), band_block, tag, emit, labels);
+                below ? block : copy_block(upper, q, node_copy(grids_, upper, i, j, kWhole[0].sector));
+            add_horizon_quad_beside_column(h, i, j, below, ring, band_block, tag, emit, labels);
           } else if (m == 4) {
-            surface.add_quad(ring, tag, emit, labels, block);
+            surface_.add_quad(ring, tag, emit, labels, block);
           } else {
-            surface.add({ring[0], ring[1], ring[2]}, tag, emit, labels, block);
+            surface_.add({ring[0], ring[1], ring[2]}, tag, emit, labels, block);
           }
         }
       }
   }
 
-  // Faces shared with the column cells around a band (their nodes are not on any lip).
-  for (std::size_t k = 0; k + 1 < nh; ++k)
+  // A horizon quad between a band and a column cell: a pyramid into the band's side of the face, along
+  // its normal, up for a band above, down for one below. (Towards the same quad on the band's other
+  // horizon can point sideways where that quad's corners are copies across a fault: on modelA4 at
+  // 200 x 200 a pyramid stood 3 m on the wrong side of its face.)
+  void add_horizon_quad_beside_column(std::size_t h, std::uint32_t i, std::uint32_t j, bool below,
+                                      const std::array<std::int64_t, 4>& ring, std::int32_t band_block,
+                                      std::int32_t tag, bool emit, std::int32_t labels) {
+    const std::size_t other = below ? h + 1 : h - 1;
+    Vec3 centre{0, 0, 0};
+    double shortest = std::numeric_limits<double>::max();
+    for (int c = 0; c < 4; ++c) {
+      const Vec3 o = surface_.point(index_.id(other, i + kWhole[c].di, j + kWhole[c].dj, kWhole[c].sector));
+      const Vec3 a = surface_.point(ring[c]), b = surface_.point(ring[(c + 1) % 4]);
+      shortest = std::min({shortest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
+                           std::hypot(o[0] - a[0], o[1] - a[1], o[2] - a[2])});
+      for (int d = 0; d < 3; ++d) centre[d] += a[d] / 4;
+    }
+    const Vec3 p0 = surface_.point(ring[0]), p1 = surface_.point(ring[1]);
+    const Vec3 p2 = surface_.point(ring[2]), p3 = surface_.point(ring[3]);
+    const Vec3 u{p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]}, v{p3[0] - p1[0], p3[1] - p1[1], p3[2] - p1[2]};
+    Vec3 normal{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double sign = (normal[2] < 0) == below ? 1.0 : -1.0;  // towards the band
+    const double length = std::hypot(normal[0], normal[1], normal[2]);
+    const Vec3 inside{centre[0] + sign * normal[0] / length * shortest,
+                      centre[1] + sign * normal[1] / length * shortest,
+                      centre[2] + sign * normal[2] / length * shortest};
+    surface_.add_shared_quad(ring, inside, kPyramidDepth * shortest, static_cast<std::int32_t>(below ? h : h - 1),
+                             band_block, tag, emit, labels);
+  }
+
+  // Layer k's faces shared with the column cells around a band (their nodes are not on any lip).
+  void add_column_faces(std::size_t k) {
+    const auto ni = grids_.ni, nj = grids_.nj;
     for (std::uint32_t j = 0; j + 1 < nj; ++j)
       for (std::uint32_t i = 0; i + 1 < ni; ++i) {
         if (!in_band(k, i, j)) continue;
-        surface.in_layers(static_cast<std::int32_t>(k));
+        surface_.in_layers(static_cast<std::int32_t>(k));
         // The quad's sides: (corner a, corner b) of the quad, and the neighbour across.
         const std::array<std::array<std::int64_t, 6>, 4> sides{{
             {0, 0, 1, 0, static_cast<std::int64_t>(i), static_cast<std::int64_t>(j) - 1},
@@ -554,11 +580,11 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
           const auto ua = static_cast<std::uint32_t>(i + ai), va = static_cast<std::uint32_t>(j + aj);
           const auto ub = static_cast<std::uint32_t>(i + bi), vb = static_cast<std::uint32_t>(j + bj);
           auto id = [&](std::size_t h, std::uint32_t x, std::uint32_t y) {
-            if (node_copy_count(grids, grids.horizons[h], x, y) != 1)
+            if (node_copy_count(grids_, grids_.horizons[h], x, y) != 1)
               throw std::invalid_argument(
                   "a fault band meets a split node at its edge (two faults close together?); "
                   "not supported yet");
-            return index.id(h, x, y, x + 1 < ni && y + 1 < nj ? 0 : x > 0 && y > 0 ? 4 : x > 0 ? 2 : 6);
+            return index_.id(h, x, y, x + 1 < ni && y + 1 < nj ? 0 : x > 0 && y > 0 ? 4 : x > 0 ? 2 : 6);
           };
           // The face's two vertical edges, divided as the column cell beside divides them.
           const auto layer = static_cast<std::int32_t>(k);
@@ -568,140 +594,181 @@ BandSurface band_surface(const GridStack& grids, const PointIndex& index, const 
           Vec3 inside{0, 0, 0};
           for (const std::size_t h : {k, k + 1})
             for (const Corner& c : kWhole)
-              for (int d = 0; d < 3; ++d) inside[d] += surface.point(index.id(h, i + c.di, j + c.dj, c.sector))[d] / 8;
-          const auto neighbour = grids.node(static_cast<std::uint32_t>(oi), static_cast<std::uint32_t>(oj));
+              for (int d = 0; d < 3; ++d)
+                inside[d] += surface_.point(index_.id(h, i + c.di, j + c.dj, c.sector))[d] / 8;
+          const auto neighbour = grids_.node(static_cast<std::uint32_t>(oi), static_cast<std::uint32_t>(oj));
           for (std::size_t s = 0; s + 1 < edge_a.size(); ++s) {
             const std::array<std::int64_t, 4> face{edge_a[s], edge_b[s], edge_b[s + 1], edge_a[s + 1]};
-            const Vec3 a = surface.point(face[0]), b = surface.point(face[1]);
-            surface.add_shared_quad(face, inside, kPyramidDepth * std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
-                                    layer, grids.horizons[k].block[neighbour], -1, false);
+            const Vec3 a = surface_.point(face[0]), b = surface_.point(face[1]);
+            surface_.add_shared_quad(face, inside, kPyramidDepth * std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
+                                     layer, grids_.horizons[k].block[neighbour], -1, false);
           }
         }
       }
-
-  // The fault's triangles, added here (after the faces shared with the column cells, so that
-  // TetGen is given the facets in the same order as before they were found first).
-  for (const auto& [c, layers, tag] : faults.triangles) {
-    surface.in_layers(layers[0], layers[1]);
-    const auto before = out.facets.size();
-    surface.add({c[0], c[1], c[2]}, tag, true);
-    out.fault_triangles += out.facets.size() - before;
   }
 
-  // The box sides around the bands, layer by layer: between the two horizons' traces on the
-  // side, split where a fault crosses into one polygon per fault block, each closed along the
-  // fault's trace by the lip ends between its two horizons.
+  // The fault's triangles, added after the faces shared with the column cells (TetGen's result
+  // depends on the order of its facets).
+  void add_fault_triangles() {
+    for (const auto& [c, layers, tag] : faults_.triangles) {
+      surface_.in_layers(layers[0], layers[1]);
+      const auto before = out_.facets.size();
+      surface_.add({c[0], c[1], c[2]}, tag, true);
+      out_.fault_triangles += out_.facets.size() - before;
+    }
+  }
+
   struct BorderEdge {
     std::uint32_t ui, uj, vi, vj, qi, qj;
     int d;  // direction from u to v
   };
-  std::array<std::vector<BorderEdge>, 4> walls;  // south, east, north, west: counter-clockwise around the box
-  for (std::uint32_t i = 0; i + 1 < ni; ++i) walls[0].push_back({i, 0, i + 1, 0, i, 0, 0});
-  for (std::uint32_t j = 0; j + 1 < nj; ++j) walls[1].push_back({ni - 1, j, ni - 1, j + 1, ni - 2, j, 2});
-  for (std::uint32_t i = ni - 1; i > 0; --i) walls[2].push_back({i, nj - 1, i - 1, nj - 1, i - 1, nj - 2, 4});
-  for (std::uint32_t j = nj - 1; j > 0; --j) walls[3].push_back({0, j, 0, j - 1, 0, j - 1, 6});
-  for (std::size_t k = 0; k + 1 < nh; ++k)
-    for (std::size_t w = 0; w < 4; ++w) {
-      surface.in_layers(static_cast<std::int32_t>(k));
-      const auto tag = static_cast<std::int32_t>(nh + nf + w);
-      const auto& edges = walls[w];
-      for (std::size_t e0 = 0; e0 < edges.size();) {
-        if (!in_band(k, edges[e0].qi, edges[e0].qj)) {
-          ++e0;
-          continue;
-        }
-        std::size_t e1 = e0;
-        while (e1 < edges.size() && in_band(k, edges[e1].qi, edges[e1].qj)) ++e1;
-        // The run's two traces, and where each jumps across a fault (from one copy to the next).
-        std::array<std::vector<std::int64_t>, 2> line;
-        std::array<std::vector<std::size_t>, 2> jumps;
-        for (std::size_t s = 0; s < 2; ++s) {
-          const HorizonGrid& g = grids.horizons[k + s];
-          int last_copy = -1;  // the copy the previous edge ended on
-          for (std::size_t e = e0; e < e1; ++e) {
-            const BorderEdge& b = edges[e];
-            const int cu = node_copy(grids, g, b.ui, b.uj, b.d);
-            // A jump where a fault's lip ends on the side, even where its two copies coincide (no throw).
-            if (last_copy >= 0 && cu != last_copy) jumps[s].push_back(line[s].size() - 1);
-            if (last_copy < 0 || cu != last_copy) line[s].push_back(index.id(k + s, b.ui, b.uj, b.d));
-            line[s].push_back(index.id(k + s, b.vi, b.vj, (b.d + 3) % 8));
-            last_copy = node_copy(grids, g, b.vi, b.vj, (b.d + 3) % 8);
+
+  // The box sides around the bands, layer by layer: between the two horizons' traces on the side,
+  // split where a fault crosses into one polygon per fault block, each closed along the fault's
+  // trace by the lip ends between its two horizons.
+  void add_box_sides() {
+    const auto ni = grids_.ni, nj = grids_.nj;
+    std::array<std::vector<BorderEdge>, 4> walls;  // south, east, north, west: counter-clockwise around the box
+    for (std::uint32_t i = 0; i + 1 < ni; ++i) walls[0].push_back({i, 0, i + 1, 0, i, 0, 0});
+    for (std::uint32_t j = 0; j + 1 < nj; ++j) walls[1].push_back({ni - 1, j, ni - 1, j + 1, ni - 2, j, 2});
+    for (std::uint32_t i = ni - 1; i > 0; --i) walls[2].push_back({i, nj - 1, i - 1, nj - 1, i - 1, nj - 2, 4});
+    for (std::uint32_t j = nj - 1; j > 0; --j) walls[3].push_back({0, j, 0, j - 1, 0, j - 1, 6});
+    for (std::size_t k = 0; k + 1 < nh_; ++k)
+      for (std::size_t w = 0; w < 4; ++w) {
+        surface_.in_layers(static_cast<std::int32_t>(k));
+        const auto& edges = walls[w];
+        for (std::size_t e0 = 0; e0 < edges.size();) {
+          if (!in_band(k, edges[e0].qi, edges[e0].qj)) {
+            ++e0;
+            continue;
           }
+          std::size_t e1 = e0;
+          while (e1 < edges.size() && in_band(k, edges[e1].qi, edges[e1].qj)) ++e1;
+          add_box_side_run(k, w, edges, e0, e1);
+          e0 = e1;
         }
-        // trace from point a down (or up) to point b, both excluded.
-        auto between = [&](std::int64_t a, std::int64_t b) {
-          const auto pa = faults.trace_position.find(a), pb = faults.trace_position.find(b);
-          if (pa == faults.trace_position.end() || pb == faults.trace_position.end() ||
-              pa->second.first != pb->second.first)
-            throw std::invalid_argument("the traces of two horizons on box side " + std::string(1, "SENW"[w]) +
-                                        " jump at different faults in layer " + std::to_string(k + 1) +
-                                        "; not supported");
-          const auto& trace = faults.traces[pa->second.first];
-          std::vector<std::int64_t> points;
-          const std::size_t x = pa->second.second, y = pb->second.second;
-          if (x < y)
-            for (std::size_t t = x + 1; t < y; ++t) points.push_back(trace[t]);
-          else
-            for (std::size_t t = x; t-- > y + 1;) points.push_back(trace[t]);
-          return points;
-        };
-        // A fault that ends inside the layer jumps one horizon's trace only: that trace goes
-        // round the jump along the fault's trace, and the layer's polygon stays whole there.
-        auto trace_of = [&](std::int64_t v) {
-          const auto it = faults.trace_position.find(v);
-          return it == faults.trace_position.end() ? faults.traces.size() : it->second.first;
-        };
-        for (std::size_t s = 0; s < 2; ++s) {
-          std::set<std::size_t> crossing_both;
-          for (const std::size_t t : jumps[1 - s]) crossing_both.insert(trace_of(line[1 - s][t]));
-          std::vector<std::int64_t> round;
-          std::vector<std::size_t> kept;
-          for (std::size_t t = 0, next = 0; t < line[s].size(); ++t) {
-            round.push_back(line[s][t]);
-            if (next == jumps[s].size() || jumps[s][next] != t) continue;
-            ++next;
-            if (crossing_both.count(trace_of(line[s][t])) != 0) {
-              kept.push_back(round.size() - 1);
-            } else {
-              const auto along = between(line[s][t], line[s][t + 1]);
-              round.insert(round.end(), along.begin(), along.end());
-            }
-          }
-          line[s] = std::move(round);
-          jumps[s] = std::move(kept);
-        }
-        if (jumps[0].size() != jumps[1].size())
-          throw std::invalid_argument("a fault crosses the box side " + std::string(1, "SENW"[w]) + " in layer " +
-                                      std::to_string(k + 1) + " on one horizon and not on the other; not supported");
-        const std::size_t pieces = jumps[0].size() + 1;
-        for (std::size_t p = 0; p < pieces; ++p) {
-          const std::size_t t0 = p == 0 ? 0 : jumps[0][p - 1] + 1,
-                            t1 = p + 1 == pieces ? line[0].size() - 1 : jumps[0][p];
-          const std::size_t b0 = p == 0 ? 0 : jumps[1][p - 1] + 1,
-                            b1 = p + 1 == pieces ? line[1].size() - 1 : jumps[1][p];
-          std::vector<std::int64_t> polygon(line[0].begin() + static_cast<std::ptrdiff_t>(t0),
-                                            line[0].begin() + static_cast<std::ptrdiff_t>(t1) + 1);
-          if (p + 1 < pieces) {
-            const auto down = between(line[0][t1], line[1][b1]);
-            polygon.insert(polygon.end(), down.begin(), down.end());
-          } else if (e1 < edges.size()) {  // the run ends beside a column cell: its edge's points, going down
-            const auto edge = vertical_edge(static_cast<std::int32_t>(k), line[0][t1], line[1][b1]);
-            polygon.insert(polygon.end(), edge.begin() + 1, edge.end() - 1);
-          }
-          for (std::size_t t = b1 + 1; t-- > b0;) polygon.push_back(line[1][t]);
-          if (p > 0) {
-            const auto up = between(line[1][b0], line[0][t0]);
-            polygon.insert(polygon.end(), up.begin(), up.end());
-          } else if (e0 > 0) {  // the run starts beside a column cell: its edge's points, going up
-            const auto edge = vertical_edge(static_cast<std::int32_t>(k), line[0][t0], line[1][b0]);
-            polygon.insert(polygon.end(), edge.rbegin() + 1, edge.rend() - 1);
-          }
-          surface.add(std::move(polygon), tag, true);
-        }
-        e0 = e1;
+      }
+  }
+
+  // The trace from point a down (or up) to point b, both excluded; refused where they are on two.
+  std::vector<std::int64_t> along_trace(std::int64_t a, std::int64_t b, std::size_t w, std::size_t k) const {
+    if (auto points = trace_between(faults_, a, b)) return std::move(*points);
+    throw std::invalid_argument("the traces of two horizons on box side " + std::string(1, "SENW"[w]) +
+                                " jump at different faults in layer " + std::to_string(k + 1) + "; not supported");
+  }
+
+  // Box side w's run of band quads from edge e0 to e1 in layer k, as one polygon per fault block.
+  void add_box_side_run(std::size_t k, std::size_t w, const std::vector<BorderEdge>& edges, std::size_t e0,
+                        std::size_t e1) {
+    const auto tag = static_cast<std::int32_t>(nh_ + nf_ + w);
+    // The run's two traces, and where each jumps across a fault (from one copy to the next).
+    std::array<std::vector<std::int64_t>, 2> line;
+    std::array<std::vector<std::size_t>, 2> jumps;
+    for (std::size_t s = 0; s < 2; ++s) {
+      const HorizonGrid& g = grids_.horizons[k + s];
+      int last_copy = -1;  // the copy the previous edge ended on
+      for (std::size_t e = e0; e < e1; ++e) {
+        const BorderEdge& b = edges[e];
+        const int cu = node_copy(grids_, g, b.ui, b.uj, b.d);
+        // A jump where a fault's lip ends on the side, even where its two copies coincide (no throw).
+        if (last_copy >= 0 && cu != last_copy) jumps[s].push_back(line[s].size() - 1);
+        if (last_copy < 0 || cu != last_copy) line[s].push_back(index_.id(k + s, b.ui, b.uj, b.d));
+        line[s].push_back(index_.id(k + s, b.vi, b.vj, (b.d + 3) % 8));
+        last_copy = node_copy(grids_, g, b.vi, b.vj, (b.d + 3) % 8);
       }
     }
-  return out;
+    // A fault that ends inside the layer jumps one horizon's trace only: that trace goes round the
+    // jump along the fault's trace, and the layer's polygon stays whole there.
+    auto trace_of = [&](std::int64_t v) {
+      const auto it = faults_.trace_position.find(v);
+      return it == faults_.trace_position.end() ? faults_.traces.size() : it->second.first;
+    };
+    for (std::size_t s = 0; s < 2; ++s) {
+      std::set<std::size_t> crossing_both;
+      for (const std::size_t t : jumps[1 - s]) crossing_both.insert(trace_of(line[1 - s][t]));
+      std::vector<std::int64_t> round;
+      std::vector<std::size_t> kept;
+      for (std::size_t t = 0, next = 0; t < line[s].size(); ++t) {
+        round.push_back(line[s][t]);
+        if (next == jumps[s].size() || jumps[s][next] != t) continue;
+        ++next;
+        if (crossing_both.count(trace_of(line[s][t])) != 0) {
+          kept.push_back(round.size() - 1);
+        } else {
+          const auto along = along_trace(line[s][t], line[s][t + 1], w, k);
+          round.insert(round.end(), along.begin(), along.end());
+        }
+      }
+      line[s] = std::move(round);
+      jumps[s] = std::move(kept);
+    }
+    if (jumps[0].size() != jumps[1].size())
+      throw std::invalid_argument("a fault crosses the box side " + std::string(1, "SENW"[w]) + " in layer " +
+                                  std::to_string(k + 1) + " on one horizon and not on the other; not supported");
+    const std::size_t pieces = jumps[0].size() + 1;
+    for (std::size_t p = 0; p < pieces; ++p) {
+      const std::size_t t0 = p == 0 ? 0 : jumps[0][p - 1] + 1, t1 = p + 1 == pieces ? line[0].size() - 1 : jumps[0][p];
+      const std::size_t b0 = p == 0 ? 0 : jumps[1][p - 1] + 1, b1 = p + 1 == pieces ? line[1].size() - 1 : jumps[1][p];
+      std::vector<std::int64_t> polygon(line[0].begin() + static_cast<std::ptrdiff_t>(t0),
+                                        line[0].begin() + static_cast<std::ptrdiff_t>(t1) + 1);
+      if (p + 1 < pieces) {
+        const auto down = along_trace(line[0][t1], line[1][b1], w, k);
+        polygon.insert(polygon.end(), down.begin(), down.end());
+      } else if (e1 < edges.size()) {  // the run ends beside a column cell: its edge's points, going down
+        const auto edge = vertical_edge(static_cast<std::int32_t>(k), line[0][t1], line[1][b1]);
+        polygon.insert(polygon.end(), edge.begin() + 1, edge.end() - 1);
+      }
+      for (std::size_t t = b1 + 1; t-- > b0;) polygon.push_back(line[1][t]);
+      if (p > 0) {
+        const auto up = along_trace(line[1][b0], line[0][t0], w, k);
+        polygon.insert(polygon.end(), up.begin(), up.end());
+      } else if (e0 > 0) {  // the run starts beside a column cell: its edge's points, going up
+        const auto edge = vertical_edge(static_cast<std::int32_t>(k), line[0][t0], line[1][b0]);
+        polygon.insert(polygon.end(), edge.rbegin() + 1, edge.rend() - 1);
+      }
+      surface_.add(std::move(polygon), tag, true);
+    }
+  }
+
+  const GridStack& grids_;
+  const PointIndex& index_;
+  const FaultSurface& faults_;
+  const FaultBands& bands_;
+  const std::vector<std::uint8_t>& halved_;
+  SubLayerPoints* sublayers_;
+  VolumeMesh& mesh_;
+  BandSurface out_;
+  Surface surface_;
+  std::size_t nh_, nf_;
+};
+
+}  // namespace
+
+std::uint8_t fuller_diagonal(const std::array<Vec3, 4>& c) {
+  auto area = [&](int a, int b, int d) {
+    return (c[b][0] - c[a][0]) * (c[d][1] - c[a][1]) - (c[b][1] - c[a][1]) * (c[d][0] - c[a][0]);
+  };
+  return std::min(area(0, 1, 2), area(0, 2, 3)) >= std::min(area(0, 1, 3), area(1, 2, 3)) ? 1 : 2;
+}
+
+std::optional<std::vector<std::int64_t>> trace_between(const FaultSurface& faults, std::int64_t a, std::int64_t b) {
+  const auto pa = faults.trace_position.find(a), pb = faults.trace_position.find(b);
+  if (pa == faults.trace_position.end() || pb == faults.trace_position.end() || pa->second.first != pb->second.first)
+    return std::nullopt;
+  const auto& trace = faults.traces[pa->second.first];
+  std::vector<std::int64_t> points;
+  const std::size_t x = pa->second.second, y = pb->second.second;
+  if (x < y)
+    for (std::size_t t = x + 1; t < y; ++t) points.push_back(trace[t]);
+  else
+    for (std::size_t t = x; t-- > y + 1;) points.push_back(trace[t]);
+  return points;
+}
+
+BandSurface band_surface(const GridStack& grids, const PointIndex& index, const FaultSurface& faults,
+                         const FaultBands& bands, const std::vector<std::uint8_t>& halved, SubLayerPoints* sublayers,
+                         VolumeMesh& mesh) {
+  return BandSurfaceBuilder(grids, index, faults, bands, halved, sublayers, mesh).build();
 }
 
 }  // namespace basinmesh::assembly

@@ -13,6 +13,7 @@
 
 #include <basinmesh/data/unfilled_mesh.hpp>
 
+#include <optional>
 #include <set>
 
 namespace basinmesh::assembly {
@@ -57,6 +58,14 @@ struct BandSurface {
   std::vector<std::pair<std::array<std::int64_t, 4>, std::int32_t>> quad_faces;  // tagged faces the bands write
   std::size_t fault_triangles = 0;
 };
+
+// Its steps:
+// - a quad only bands meet, cut along the diagonal (1: corners 0-2, 2: corners 1-3, counter-clockwise
+//   from (i,j)) whose two triangles are the fuller in plan: the larger of their smaller areas;
+std::uint8_t fuller_diagonal(const std::array<Vec3, 4>& corners);
+// - the points of a fault's trace strictly between two of its points a and b, from a; none where
+//   a and b are not on one trace.
+std::optional<std::vector<std::int64_t>> trace_between(const FaultSurface& faults, std::int64_t a, std::int64_t b);
 
 // halved: per quad, 1 where the column cells are cut along the diagonal, 2 the anti-diagonal.
 // sublayers: the column cells' sub-layer points (null: one cell per layer); the faces the bands share with
