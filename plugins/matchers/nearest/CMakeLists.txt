@@ -1,4 +1,4 @@
-add_library(basinmesh_match_core STATIC matched_nodes.cpp grid_refinement.cpp edge_bins.cpp)
+add_library(basinmesh_match_core STATIC matched_nodes.cpp match_order.cpp grid_refinement.cpp edge_bins.cpp)
 target_include_directories(basinmesh_match_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_match_core PUBLIC basinmesh::kernel PRIVATE Eigen3::Eigen basinmesh_warnings)
 

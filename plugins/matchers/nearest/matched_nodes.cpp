@@ -2,6 +2,7 @@
 
 #include "edge_bins.hpp"
 #include "grid_refinement.hpp"
+#include "match_order.hpp"
 
 #include <basinmesh/data/plane.hpp>
 #include <basinmesh/parallel.hpp>
@@ -571,253 +572,243 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
     }
 }
 
-GridStack match_once(const GridStack& grids, const MatchSettings& settings, MatchReport& report,
-                     std::optional<Refinement>& wish) {
-  GridStack out = grids;
-  const auto& unfolded = *grids.unfolded;
-  const auto& model = *grids.model;
-  const std::size_t nh = out.horizons.size();
-  auto where = [&](std::size_t h) { return "horizon " + model.horizons[h].name; };
-  auto name = [&](std::int32_t f) { return model.faults.at(static_cast<std::size_t>(f)).name; };
-  // A fault that ends on others is matched after them (chains of faults ending on faults in turn): its
-  // chain ends on theirs.
-  auto in_order = [&](std::size_t h, const std::vector<FaultPath>& paths) {
-    std::vector<const FaultPath*> order, left;
-    for (const auto& p : paths) left.push_back(&p);
-    std::set<std::int32_t> done;
-    auto ready = [&](const FaultPath* p) {
-      return (p->ends_on == BorderTag::kNone || done.count(p->ends_on)) &&
-             (p->starts_on == BorderTag::kNone || done.count(p->starts_on));
-    };
-    while (!left.empty()) {
-      const auto next = std::find_if(left.begin(), left.end(), ready);
-      if (next == left.end())
-        throw std::invalid_argument(where(h) + ": fault " + name(left.front()->fault) +
-                                    " ends on faults that end on it in turn (a ring of junctions): not supported yet");
-      order.push_back(*next);
-      const std::int32_t fault = (*next)->fault;
-      left.erase(next);
-      if (std::none_of(left.begin(), left.end(), [&](const FaultPath* p) { return p->fault == fault; }))
-        done.insert(fault);  // once every path of it is matched
+// One round of matching every horizon's fault paths on the grids as they are.
+class FaultMatching {
+ public:
+  FaultMatching(const GridStack& grids, const MatchSettings& settings, MatchReport& report,
+                std::optional<Refinement>& wish)
+      : grids_(grids),
+        settings_(settings),
+        report_(report),
+        wish_(wish),
+        unfolded_(*grids.unfolded),
+        model_(*grids.model),
+        nh_(grids.horizons.size()),
+        out_(grids) {}
+
+  GridStack run() {
+    if (!settings_.shared) {
+      for (std::size_t h = 0; h < nh_; ++h) match_per_horizon(h);
+      return std::move(out_);
     }
-    return order;
+    check_shared_supported();
+    const auto references = shared_references(unfolded_, model_);
+    for (const std::int32_t f : references.order) match_reference_chain(f, references);
+    report_.moved = 0;
+    std::size_t matched = 0;
+    try {
+      for (std::size_t h = 0; h < nh_; ++h, ++matched) place_shared(h, references);
+    } catch (const std::exception&) {
+      follow(matched);
+      throw;
+    }
+    follow(nh_);
+    return std::move(out_);
+  }
+
+ private:
+  struct Chain {
+    std::vector<std::size_t> nodes;
+    std::vector<double> fraction;
+    Polyline2 path;  // the reference horizon's trace
   };
+
+  [[nodiscard]] std::string where(std::size_t h) const { return "horizon " + model_.horizons[h].name; }
+  [[nodiscard]] const std::string& name(std::int32_t f) const {
+    return model_.faults.at(static_cast<std::size_t>(f)).name;
+  }
+
   // The chain of a fault that ends on another must end on a node of the other's chain.
-  auto check_junction = [&](std::size_t h, const FaultPath& path, std::size_t end, std::int32_t on,
-                            const Vec2& junction, const std::vector<std::size_t>& other) {
+  void check_junction(std::size_t h, const FaultPath& path, std::size_t end, std::int32_t on, const Vec2& junction,
+                      const std::vector<std::size_t>& other) const {
     if (std::find(other.begin(), other.end(), end) != other.end()) return;
     char buffer[96];
     std::snprintf(buffer, sizeof buffer, " at uv (%.6g, %.6g)", junction[0], junction[1]);
     throw TooFewNodes(where(h) + ": fault " + name(path.fault) + " ends on fault " + name(on) + buffer +
                           " but its chain of grid nodes does not reach that fault's: refine the grid (cells)",
                       h, junction);
-  };
-  if (!settings.shared) {
-    for (std::size_t h = 0; h < nh; ++h) {
-      HorizonMatcher matcher(out, out.horizons[h], settings, report, h, where(h), &wish);
-      std::map<std::int32_t, std::vector<std::size_t>> chains;
-      for (const FaultPath* path : in_order(h, unfolded.horizons[h].fault_paths)) {
-        const auto other = chains.find(path->ends_on);
-        const auto first = chains.find(path->starts_on);
-        auto chain = matcher.match(path->path, path->starts_inside, path->ends_inside,
-                                   other != chains.end() ? &other->second : nullptr,
-                                   first != chains.end() ? &first->second : nullptr);
-        if (chain.size() < 2)
-          throw TooFewNodes(
-              where(h) + ": fault " + name(path->fault) + " moved fewer than two grid nodes: refine the grid (cells)",
-              h, middle_of(path->path));
-        if (other != chains.end())
-          check_junction(h, *path, chain.back(), path->ends_on, path->path.points.back(), other->second);
-        if (first != chains.end())
-          check_junction(h, *path, chain.front(), path->starts_on, path->path.points.front(), first->second);
-        matcher.wall(chain, static_cast<std::int16_t>(path->fault), name(path->fault));
-        auto& nodes = chains[path->fault];  // both halves of a fault cut where it crosses another
-        nodes.insert(nodes.end(), chain.begin(), chain.end());
-      }
+  }
+
+  // Placement per_horizon: every path matched on its own horizon, in junction order.
+  void match_per_horizon(std::size_t h) {
+    HorizonMatcher matcher(out_, out_.horizons[h], settings_, report_, h, where(h), &wish_);
+    std::map<std::int32_t, std::vector<std::size_t>> chains;
+    for (const FaultPath* path : junction_order(unfolded_.horizons[h].fault_paths, model_, where(h))) {
+      const auto other = chains.find(path->ends_on);
+      const auto first = chains.find(path->starts_on);
+      auto chain = matcher.match(path->path, path->starts_inside, path->ends_inside,
+                                 other != chains.end() ? &other->second : nullptr,
+                                 first != chains.end() ? &first->second : nullptr);
+      if (chain.size() < 2)
+        throw TooFewNodes(
+            where(h) + ": fault " + name(path->fault) + " moved fewer than two grid nodes: refine the grid (cells)", h,
+            middle_of(path->path));
+      if (other != chains.end())
+        check_junction(h, *path, chain.back(), path->ends_on, path->path.points.back(), other->second);
+      if (first != chains.end())
+        check_junction(h, *path, chain.front(), path->starts_on, path->path.points.front(), first->second);
+      matcher.wall(chain, static_cast<std::int16_t>(path->fault), name(path->fault));
+      auto& nodes = chains[path->fault];  // both halves of a fault cut where it crosses another
+      nodes.insert(nodes.end(), chain.begin(), chain.end());
     }
-    return out;
   }
-  for (std::size_t h = 0; h < nh; ++h) {
-    std::set<std::int32_t> seen;
-    for (const auto& path : unfolded.horizons[h].fault_paths)
-      if (!seen.insert(path.fault).second)
-        throw SharedChainsFold(where(h) + ": fault " + name(path.fault) +
-                               " crosses another: placement shared does "
-                               "not place crossing faults yet (placement per_horizon does)");
-  }
-  for (std::size_t h = 0; h < nh; ++h)
-    for (const auto& path : unfolded.horizons[h].fault_paths)
-      if (path.starts_inside || path.starts_on != BorderTag::kNone)
-        throw SharedChainsFold(where(h) + ": fault " + name(path.fault) +
-                               " ends inside the horizon or on other faults "
-                               "at both ends: placement shared does not place such a fault yet (placement per_horizon "
-                               "does)");
-  // Shared: each fault matched once, on the horizon it cuts nearest the middle of the stack, or,
-  // for a fault ending inside the model, on the horizon where it reaches furthest: every other
-  // horizon then takes a part of that chain from the border.
-  auto length = [](const Polyline2& l) {
-    double s = 0;
-    for (std::size_t k = 1; k < l.points.size(); ++k) s += dist(l.points[k - 1], l.points[k]);
-    return s;
-  };
-  std::map<std::int32_t, std::size_t> reference;
-  std::map<std::int32_t, double> reach;
-  for (std::size_t h = 0; h < nh; ++h)
-    for (const auto& path : unfolded.horizons[h].fault_paths) {
-      auto [it, fresh] = reference.emplace(path.fault, h);
-      const auto middle = static_cast<double>(nh - 1) / 2;
-      const double l = length(path.path);
-      if (path.ends_inside) {
-        if (fresh || l > reach[path.fault]) {
-          it->second = h;
-          reach[path.fault] = l;
-        }
-      } else if (!fresh &&
-                 std::abs(static_cast<double>(h) - middle) < std::abs(static_cast<double>(it->second) - middle)) {
-        it->second = h;
-      }
+
+  // What placement shared does not place: crossing faults, and faults with both ends inside or on others.
+  void check_shared_supported() const {
+    for (std::size_t h = 0; h < nh_; ++h) {
+      std::set<std::int32_t> seen;
+      for (const auto& path : unfolded_.horizons[h].fault_paths)
+        if (!seen.insert(path.fault).second)
+          throw SharedChainsFold(where(h) + ": fault " + name(path.fault) +
+                                 " crosses another: placement shared does "
+                                 "not place crossing faults yet (placement per_horizon does)");
     }
-  struct Chain {
-    std::vector<std::size_t> nodes;
-    std::vector<double> fraction;
-    Polyline2 path;  // the reference horizon's trace
-  };
-  // A fault that ends on another is matched on the other's reference horizon, after it.
-  std::map<std::int32_t, std::int32_t> ends_on;
-  for (std::size_t h = 0; h < nh; ++h)
-    for (const auto& path : unfolded.horizons[h].fault_paths)
-      if (path.ends_on != BorderTag::kNone) ends_on[path.fault] = path.ends_on;
-  std::vector<std::int32_t> order;
-  for (const auto& [f, h] : reference)
-    if (!ends_on.count(f)) order.push_back(f);
-  for (const auto& [f, g] : ends_on) {
-    if (ends_on.count(g))
-      throw SharedChainsFold("fault " + name(f) + " ends on fault " + name(g) +
-                             ", which ends on another fault too: placement shared does not place such faults yet "
-                             "(placement per_horizon does)");
-    reference[f] = reference.at(g);
-    order.push_back(f);
+    for (std::size_t h = 0; h < nh_; ++h)
+      for (const auto& path : unfolded_.horizons[h].fault_paths)
+        if (path.starts_inside || path.starts_on != BorderTag::kNone)
+          throw SharedChainsFold(where(h) + ": fault " + name(path.fault) +
+                                 " ends inside the horizon or on other faults "
+                                 "at both ends: placement shared does not place such a fault yet (placement "
+                                 "per_horizon does)");
   }
-  std::map<std::int32_t, Chain> chains;
-  std::vector<HorizonGrid> scratch(nh);
-  for (const std::int32_t f : order) {
-    const std::size_t h = reference.at(f);
-    if (scratch[h].uv.empty()) scratch[h] = grids.horizons[h];
-    HorizonMatcher matcher(out, scratch[h], settings, report, h, where(h), &wish);
-    const auto other = ends_on.count(f) ? chains.find(ends_on.at(f)) : chains.end();
+
+  // Fault f's chain, matched on a scratch copy of its reference horizon.
+  void match_reference_chain(std::int32_t f, const SharedReferences& references) {
+    const std::size_t h = references.horizon.at(f);
+    if (scratch_.empty()) scratch_.resize(nh_);
+    if (scratch_[h].uv.empty()) scratch_[h] = grids_.horizons[h];
+    HorizonMatcher matcher(out_, scratch_[h], settings_, report_, h, where(h), &wish_);
+    const auto host = references.ends_on.find(f);
+    const auto other = host != references.ends_on.end() ? chains_.find(host->second) : chains_.end();
     bool found = false;
-    for (const auto& path : unfolded.horizons[h].fault_paths) {
+    for (const auto& path : unfolded_.horizons[h].fault_paths) {
       if (path.fault != f) continue;
       found = true;
       Chain c;
       c.nodes = matcher.match(path.path, path.starts_inside, path.ends_inside,
-                              other != chains.end() ? &other->second.nodes : nullptr);
+                              other != chains_.end() ? &other->second.nodes : nullptr);
       if (c.nodes.size() < 2)
         throw TooFewNodes(where(h) + ": fault " + name(f) + " moved fewer than two grid nodes: refine the grid (cells)",
                           h, middle_of(path.path));
-      if (other != chains.end())
+      if (other != chains_.end())
         check_junction(h, path, c.nodes.back(), path.ends_on, path.path.points.back(), other->second.nodes);
-      c.fraction = HorizonMatcher::fractions(c.nodes, scratch[h], path.path);
+      c.fraction = HorizonMatcher::fractions(c.nodes, scratch_[h], path.path);
       c.path = path.path;
-      chains[f] = std::move(c);
+      chains_[f] = std::move(c);
     }
     if (!found)
-      throw std::invalid_argument(where(h) + ": fault " + name(f) + " ends on fault " + name(ends_on.at(f)) +
+      throw std::invalid_argument(where(h) + ": fault " + name(f) + " ends on fault " + name(references.ends_on.at(f)) +
                                   " but does not cut this horizon, where that fault's chain is matched: not "
                                   "supported yet (try placement: per_horizon)");
   }
-  report.moved = 0;
+
   // Each grid follows its moved nodes once every horizon is matched, side by side: runs of horizons with
   // the same fixed nodes share one factorised Laplacian. A refusal in the matching of a horizon comes after
   // any fold of the horizons before it, as when they were followed one after another.
-  auto follow = [&](std::size_t count) {
+  void follow(std::size_t count) {
     if (count == 0) return;
-    auto fixed = [&](std::size_t h, std::size_t n) { return out.horizons[h].flags[n] & (kBorder | kFaultPath); };
+    auto fixed = [&](std::size_t h, std::size_t n) { return out_.horizons[h].flags[n] & (kBorder | kFaultPath); };
     std::vector<std::size_t> runs{0};
     for (std::size_t h = 1; h < count; ++h) {
       bool same = true;
-      for (std::size_t n = 0; n < out.nodes_per_horizon() && same; ++n) same = fixed(h, n) == fixed(h - 1, n);
+      for (std::size_t n = 0; n < out_.nodes_per_horizon() && same; ++n) same = fixed(h, n) == fixed(h - 1, n);
       if (!same) runs.push_back(h);
     }
     runs.push_back(count);
     // One Laplacian per run in which a grid moved, factorised side by side; then every grid that moved
     // follows (one with no fault keeps its Coons nodes).
     std::vector<std::uint8_t> moved(count);
-    for (std::size_t h = 0; h < count; ++h) moved[h] = out.horizons[h].uv != grids.horizons[h].uv;
+    for (std::size_t h = 0; h < count; ++h) moved[h] = out_.horizons[h].uv != grids_.horizons[h].uv;
     std::vector<FollowSolver> solvers(runs.size() - 1);
-    parallel_for(solvers.size(), settings.threads, [&](std::size_t r) {
+    parallel_for(solvers.size(), settings_.threads, [&](std::size_t r) {
       const auto first = std::find(moved.begin() + static_cast<std::ptrdiff_t>(runs[r]),
                                    moved.begin() + static_cast<std::ptrdiff_t>(runs[r + 1]), 1);
       if (first != moved.begin() + static_cast<std::ptrdiff_t>(runs[r + 1])) {
         const auto h = static_cast<std::size_t>(first - moved.begin());
-        solvers[r] = follow_solver(out, out.horizons[h], where(h));
+        solvers[r] = follow_solver(out_, out_.horizons[h], where(h));
       }
     });
-    parallel_for(count, settings.threads, [&](std::size_t h) {
+    parallel_for(count, settings_.threads, [&](std::size_t h) {
       if (!moved[h]) return;
       const auto r = static_cast<std::size_t>(std::upper_bound(runs.begin(), runs.end(), h) - runs.begin()) - 1;
-      follow_moved_nodes(out, grids.horizons[h], out.horizons[h], where(h), solvers[r]);
+      follow_moved_nodes(out_, grids_.horizons[h], out_.horizons[h], where(h), solvers[r]);
     });
-  };
-  std::size_t matched = 0;
-  try {
-    for (std::size_t h = 0; h < nh; ++h, ++matched) {
-      HorizonGrid& g = out.horizons[h];
-      HorizonMatcher matcher(out, g, settings, report, h, where(h));
-      std::vector<std::pair<std::size_t, Vec2>> junctions;  // node, where on this horizon
-      for (const auto& path : unfolded.horizons[h].fault_paths) {
-        const Chain& c = chains.at(path.fault);
-        if (!path.ends_inside) {
-          const bool junction = path.ends_on != BorderTag::kNone;  // the chain's last node is the other fault's
-          const Polyline2 own = junction ? path.path : oriented_like(path.path, c.path);
-          // Each end stays on its side of the box: a border node cannot pass a corner.
-          for (const auto& [node, end] :
-               {std::pair{c.nodes.front(), own.points.front()}, std::pair{c.nodes.back(), own.points.back()}}) {
-            if (junction && node == c.nodes.back()) continue;
-            const int from = side_of(grids, node);
-            const std::size_t near = nearest_border_node(grids, grids.horizons[h], end);
-            if (near != node && (grids.horizons[h].flags[near] & kCorner))
-              throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
-                                          " meets the box at a corner here: placement shared cannot move a grid node "
-                                          "onto a corner; not supported yet (try other cells, or placement: "
-                                          "per_horizon)");
-            const int to = side_of(grids, near);
-            if (from >= 0 && to >= 0 && from != to)
-              throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " reaches the " + kSides[to] +
-                                          " side of the box here but the " + kSides[from] + " side on horizon " +
-                                          model.horizons[reference.at(path.fault)].name +
-                                          ": placement shared cannot follow it round a corner; not supported yet "
-                                          "(try other cells, or placement: per_horizon)");
-          }
-          if (junction) {  // the other fault's node is the junction: it goes where this horizon's traces meet
-            matcher.place({c.nodes.begin(), c.nodes.end() - 1}, {c.fraction.begin(), c.fraction.end() - 1}, own);
-            junctions.emplace_back(c.nodes.back(), own.points.back());
-          } else
-            matcher.place(c.nodes, c.fraction, own);
-          matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
-          continue;
-        }
-        // The part of the chain this horizon's shorter trace reaches, at the same distances from the border.
-        const double scale = length(c.path) > 0 ? length(path.path) / length(c.path) : 1.0;
-        std::vector<std::size_t> nodes;
-        std::vector<double> fraction;
-        for (std::size_t k = 0; k < c.nodes.size() && c.fraction[k] <= scale * (1 + 1e-12); ++k) {
-          nodes.push_back(c.nodes[k]);
-          fraction.push_back(scale > 0 ? std::min(1.0, c.fraction[k] / scale) : 0.0);
-        }
-        if (nodes.size() < 2) continue;  // the fault barely enters this horizon: too short for the grid
-        matcher.place(nodes, fraction, path.path);
-        matcher.wall(nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
-      }
-      // After every chain is placed: the other fault's placement put its node at its own fraction, off the junction.
-      for (const auto& [node, at] : junctions) g.uv[node] = at;
-    }
-  } catch (const std::exception&) {
-    follow(matched);
-    throw;
   }
-  follow(nh);
-  return out;
+
+  // Each end of a fault that reaches the box stays on its side: a border node cannot pass a corner.
+  void check_box_ends(std::size_t h, const FaultPath& path, const Chain& c, const Polyline2& own, bool junction,
+                      const SharedReferences& references) const {
+    for (const auto& [node, end] :
+         {std::pair{c.nodes.front(), own.points.front()}, std::pair{c.nodes.back(), own.points.back()}}) {
+      if (junction && node == c.nodes.back()) continue;
+      const int from = side_of(grids_, node);
+      const std::size_t near = nearest_border_node(grids_, grids_.horizons[h], end);
+      if (near != node && (grids_.horizons[h].flags[near] & kCorner))
+        throw std::invalid_argument(where(h) + ": fault " + name(path.fault) +
+                                    " meets the box at a corner here: placement shared cannot move a grid node "
+                                    "onto a corner; not supported yet (try other cells, or placement: "
+                                    "per_horizon)");
+      const int to = side_of(grids_, near);
+      if (from >= 0 && to >= 0 && from != to)
+        throw std::invalid_argument(where(h) + ": fault " + name(path.fault) + " reaches the " + kSides[to] +
+                                    " side of the box here but the " + kSides[from] + " side on horizon " +
+                                    model_.horizons[references.horizon.at(path.fault)].name +
+                                    ": placement shared cannot follow it round a corner; not supported yet "
+                                    "(try other cells, or placement: per_horizon)");
+    }
+  }
+
+  // Placement shared: horizon h takes every fault's chain, placed on its own trace.
+  void place_shared(std::size_t h, const SharedReferences& references) {
+    HorizonGrid& g = out_.horizons[h];
+    HorizonMatcher matcher(out_, g, settings_, report_, h, where(h));
+    std::vector<std::pair<std::size_t, Vec2>> junctions;  // node, where on this horizon
+    for (const auto& path : unfolded_.horizons[h].fault_paths) {
+      const Chain& c = chains_.at(path.fault);
+      if (!path.ends_inside) {
+        const bool junction = path.ends_on != BorderTag::kNone;  // the chain's last node is the other fault's
+        const Polyline2 own = junction ? path.path : oriented_like(path.path, c.path);
+        check_box_ends(h, path, c, own, junction, references);
+        if (junction) {  // the other fault's node is the junction: it goes where this horizon's traces meet
+          matcher.place({c.nodes.begin(), c.nodes.end() - 1}, {c.fraction.begin(), c.fraction.end() - 1}, own);
+          junctions.emplace_back(c.nodes.back(), own.points.back());
+        } else {
+          matcher.place(c.nodes, c.fraction, own);
+        }
+        matcher.wall(c.nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+        continue;
+      }
+      // The part of the chain this horizon's shorter trace reaches, at the same distances from the border.
+      const double scale = path_length(c.path) > 0 ? path_length(path.path) / path_length(c.path) : 1.0;
+      std::vector<std::size_t> nodes;
+      std::vector<double> fraction;
+      for (std::size_t k = 0; k < c.nodes.size() && c.fraction[k] <= scale * (1 + 1e-12); ++k) {
+        nodes.push_back(c.nodes[k]);
+        fraction.push_back(scale > 0 ? std::min(1.0, c.fraction[k] / scale) : 0.0);
+      }
+      if (nodes.size() < 2) continue;  // the fault barely enters this horizon: too short for the grid
+      matcher.place(nodes, fraction, path.path);
+      matcher.wall(nodes, static_cast<std::int16_t>(path.fault), name(path.fault));
+    }
+    // After every chain is placed: the other fault's placement put its node at its own fraction, off the junction.
+    for (const auto& [node, at] : junctions) g.uv[node] = at;
+  }
+
+  const GridStack& grids_;
+  const MatchSettings& settings_;
+  MatchReport& report_;
+  std::optional<Refinement>& wish_;
+  const UnfoldedModel& unfolded_;
+  const BasinModel& model_;
+  std::size_t nh_;
+  GridStack out_;
+  std::map<std::int32_t, Chain> chains_;  // placement shared: per fault, its reference chain
+  std::vector<HorizonGrid> scratch_;      // the reference horizons the chains are matched on
+};
+
+GridStack match_once(const GridStack& grids, const MatchSettings& settings, MatchReport& report,
+                     std::optional<Refinement>& wish) {
+  return FaultMatching(grids, settings, report, wish).run();
 }
 
 }  // namespace
