@@ -6,6 +6,7 @@ add_library(basinmesh_kernel SHARED
   src/data.cpp
   src/diagnostic.cpp
   src/executor.cpp
+  src/file_stages.cpp
   src/grid_quality.cpp
   src/grid_stack.cpp
   src/json_writer.cpp

@@ -24,6 +24,13 @@ class TextScanner {
   [[nodiscard]] std::string_view line() const { return line_; }
   [[nodiscard]] std::size_t line_number() const { return line_number_; }
   [[nodiscard]] const std::filesystem::path& file() const { return file_; }
+  // Where the next line starts; resume_at() continues there after binary data read in between.
+  [[nodiscard]] std::size_t offset() const { return next_; }
+  void resume_at(std::size_t offset) {
+    next_ = offset;
+    line_ = {};
+    cursor_ = 0;
+  }
 
   // Tokens of the current line, separated by blanks (spaces, tabs).
   [[nodiscard]] std::string_view next_token();  // empty at the end of the line

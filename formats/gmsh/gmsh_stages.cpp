@@ -1,107 +1,80 @@
-// The Gmsh stages: readers.msh and writers.msh (MSH 4.1 ASCII).
+// The Gmsh stages: readers.msh and writers.msh (MSH 4.1, ASCII or binary).
 #include "msh.hpp"
 
+#include <basinmesh/file_stages.hpp>
 #include <basinmesh/plugin.hpp>
 
-#include <array>
 #include <string>
 
 namespace basinmesh {
-namespace {
-
-// "12 hexahedra, 3 wedges": the non-zero counts by type.
-std::string cell_counts(const VolumeMesh& mesh) {
-  std::array<std::size_t, 4> counts{};  // tetra, hexahedron, wedge, pyramid
-  for (auto type : mesh.cell_types) {
-    switch (static_cast<CellType>(type)) {
-      case CellType::tetra:
-        ++counts[0];
-        break;
-      case CellType::hexahedron:
-        ++counts[1];
-        break;
-      case CellType::wedge:
-        ++counts[2];
-        break;
-      case CellType::pyramid:
-        ++counts[3];
-        break;
-    }
-  }
-  return std::to_string(counts[1]) + " hexahedra, " + std::to_string(counts[2]) + " prisms, " +
-         std::to_string(counts[3]) + " pyramids, " + std::to_string(counts[0]) + " tetrahedra";
-}
-
-}  // namespace
-
-class MshReader final : public Stage {
+class MshReader final : public FileReader {
  public:
   static StageDescriptor describe();
-  void run(RunContext& ctx) override;
+
+ protected:
+  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
 };
 
-class MshWriter final : public Stage {
+class MshWriter final : public FileWriter {
  public:
   static StageDescriptor describe();
-  void run(RunContext& ctx) override;
+
+ protected:
+  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
 };
 
 StageDescriptor MshReader::describe() {
-  return StageDescriptor("readers.msh", "A Gmsh MSH 4.1 (ASCII) volume mesh")
-      .describe(
-          "Tetrahedra, hexahedra, prisms and pyramids become cells (node order turned into VTK's), triangles "
-          "and quadrangles tagged faces named after their surface physical groups. Volume physical groups named "
-          "layer_<value> give the cell array `layer`; other volume groups the cell array `physical`. $NodeData "
-          "and $ElementData (first time step) become point and cell arrays. Points and lines are skipped and "
-          "counted. MSH carries no units or CRS.")
-      .output<VolumeMesh>("mesh", "the mesh, cells and faces in element-tag order, points in node-tag order")
-      .path_param("path", "the .msh file to read")
-      .file_format({"Gmsh MSH 4.1", {".msh"}, identify_msh});
+  return descriptor(
+             "readers.msh", "A Gmsh MSH 4.1 (ASCII or binary) volume mesh",
+             "Tetrahedra, hexahedra, prisms and pyramids become cells (node order turned into VTK's), triangles "
+             "and quadrangles tagged faces named after their surface physical groups. Volume physical groups named "
+             "layer_<value> give the cell array `layer`; other volume groups the cell array `physical`. $NodeData "
+             "and $ElementData (first time step) become point and cell arrays. Points and lines are skipped and "
+             "counted. MSH carries no units or CRS.",
+             "the .msh file", {"Gmsh MSH 4.1", {".msh"}, identify_msh})
+      .output<VolumeMesh>("mesh", "the mesh, cells and faces in element-tag order, points in node-tag order");
 }
 
-void MshReader::run(RunContext& ctx) {
-  const auto path = ctx.params().path("path");
+std::string MshReader::read(RunContext& ctx, const std::filesystem::path& path) {
   MshReadNotes notes;
   auto mesh = read_msh(path, &notes);
   for (const auto& m : notes.messages) ctx.warn(m);
-  std::string message = "read " + path.string() + ": " + std::to_string(mesh.point_count()) + " points, " +
-                        std::to_string(mesh.cell_count()) + " cells (" + cell_counts(mesh) + "), " +
+  std::string message = std::to_string(mesh.point_count()) + " points, " + std::to_string(mesh.cell_count()) +
+                        " cells (" + mesh.cell_counts().describe("prisms") + "), " +
                         std::to_string(mesh.face_tag.size()) + " faces in " +
                         std::to_string(mesh.face_tag_names.size()) + " surface groups";
   if (notes.skipped_points + notes.skipped_lines > 0)
     message += "; skipped " + std::to_string(notes.skipped_points) + " point and " +
                std::to_string(notes.skipped_lines) + " line elements";
-  ctx.info(message);
-  ctx.progress(1.0);
   ctx.out("mesh", std::move(mesh));
+  return message;
 }
 
 StageDescriptor MshWriter::describe() {
-  return StageDescriptor("writers.msh", "A volume mesh as Gmsh MSH 4.1 (ASCII), for Gmsh and meshio")
-      .describe(
-          "One volume entity and physical group per value of the cell array `layer` (named layer_<value>; "
-          "one group `volume` without it), the tagged faces as triangles and quadrangles in one surface "
-          "entity and physical group per face tag name. Node order is Gmsh's (prisms reordered). Other point "
-          "and cell arrays go to $NodeData and $ElementData. Numbers are written in their shortest exact form.")
+  return descriptor("writers.msh", "A volume mesh as Gmsh MSH 4.1 (ASCII or binary), for Gmsh and meshio",
+                    "One volume entity and physical group per value of the cell array `layer` (named layer_<value>; "
+                    "one group `volume` without it), the tagged faces as triangles and quadrangles in one surface "
+                    "entity and physical group per face tag name. Node order is Gmsh's (prisms reordered). Other point "
+                    "and cell arrays go to $NodeData and $ElementData. ASCII numbers are written in their shortest "
+                    "exact form; binary MSH (`binary: true`) holds them as "
+                    "little-endian 8-byte doubles and integers, with $PhysicalNames and the section markers as text.",
+                    "the .msh file", {"Gmsh MSH 4.1", {".msh"}, nullptr})
       .input<VolumeMesh>("mesh", "the volume mesh to write")
-      .path_param("path", "the .msh file to write (replaced whole, never left half-written)")
       .param<bool>("data", true, "write point and cell arrays as $NodeData / $ElementData")
-      .file_format({"Gmsh MSH 4.1", {".msh"}, nullptr});
+      .param<bool>("binary", false, "write binary MSH 4.1 instead of ASCII");
 }
 
-void MshWriter::run(RunContext& ctx) {
+std::string MshWriter::write(RunContext& ctx, const std::filesystem::path& path) {
   auto mesh = ctx.in<VolumeMesh>("mesh");
-  const auto path = ctx.params().path("path");
-  ctx.check_cancelled();
   MshWriteOptions options;
   options.data = ctx.params().boolean("data");
+  options.binary = ctx.params().boolean("binary");
   const auto summary = write_msh(*mesh, path, options);
-  ctx.progress(1.0);
-  ctx.info("wrote " + path.string() + ": " + std::to_string(mesh->point_count()) + " nodes, " +
-           std::to_string(mesh->cell_count()) + " cells (" + cell_counts(*mesh) + ") in " +
-           std::to_string(summary.volume_entities) + " volume entities, " + std::to_string(mesh->face_tag.size()) +
-           " faces in " + std::to_string(summary.surface_entities) + " surface entities, " +
-           std::to_string(summary.physical_groups) + " physical groups, " + std::to_string(summary.bytes) + " bytes");
+  return std::to_string(mesh->point_count()) + " nodes, " + std::to_string(mesh->cell_count()) + " cells (" +
+         mesh->cell_counts().describe("prisms") + ") in " + std::to_string(summary.volume_entities) +
+         " volume entities, " + std::to_string(mesh->face_tag.size()) + " faces in " +
+         std::to_string(summary.surface_entities) + " surface entities, " + std::to_string(summary.physical_groups) +
+         " physical groups, " + std::to_string(summary.bytes) + " bytes" + (options.binary ? ", binary" : "");
 }
 
 }  // namespace basinmesh

@@ -1,5 +1,5 @@
 #pragma once
-// Gmsh MSH 4.1 (ASCII) for volume meshes: what formats/gmsh/README.md
+// Gmsh MSH 4.1 (ASCII or binary) for volume meshes: what formats/gmsh/README.md
 // describes. Layers become volume entities with physical groups `layer_<v>`,
 // tagged faces surface entities with physical groups named after
 // face_tag_names; other cell and point arrays $ElementData / $NodeData.
@@ -19,7 +19,8 @@ namespace basinmesh {
 inline constexpr std::string_view kUntaggedFaces = "untagged_faces";
 
 struct MshWriteOptions {
-  bool data = true;  // point and cell arrays as $NodeData / $ElementData
+  bool data = true;     // point and cell arrays as $NodeData / $ElementData
+  bool binary = false;  // binary MSH 4.1 (little-endian, 8-byte size_t), as Gmsh writes it
 };
 
 struct MshWriteSummary {
@@ -39,7 +40,7 @@ struct MshReadNotes {
   std::vector<std::string> messages;                  // sections ignored and why
 };
 
-// MSH 4.1 ASCII text -> VolumeMesh. Volume physical groups named `layer_<v>`
+// MSH 4.1 ASCII or binary text -> VolumeMesh. Volume physical groups named `layer_<v>`
 // give the cell array `layer`; other volume groups the cell array `physical`
 // (the group's tag, 0 for none). Surface elements give the tagged faces.
 // Throws ParseError ("name:line: expected X, found Y").

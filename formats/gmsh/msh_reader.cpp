@@ -1,4 +1,4 @@
-// readers.msh core: Gmsh MSH 4.1 ASCII -> VolumeMesh.
+// readers.msh core: Gmsh MSH 4.1, ASCII or binary -> VolumeMesh.
 #include "mapped_file.hpp"
 #include "msh.hpp"
 #include "msh_elements.hpp"
@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -108,7 +109,7 @@ std::string number_text(std::int64_t v) { return std::to_string(v); }
 class MshParser {
  public:
   MshParser(std::string_view text, const std::filesystem::path& name, MshReadNotes* notes)
-      : s_(name, text), size_(text.size()), notes_(notes) {}
+      : s_(name, text), text_(text), size_(text.size()), notes_(notes) {}
 
   VolumeMesh parse() {
     if (!next_content_line()) throw ParseError(s_.file(), 1, "expected $MeshFormat, found an empty file");
@@ -121,13 +122,13 @@ class MshParser {
       if (section == "PhysicalNames")
         physical_names();
       else if (section == "Entities")
-        entities();
+        binary_ ? entities_binary() : entities();
       else if (section == "PartitionedEntities")
         s_.fail("partitioned MSH files are not supported: expected $Entities, found $PartitionedEntities");
       else if (section == "Nodes")
-        nodes();
+        binary_ ? nodes_binary() : nodes();
       else if (section == "Elements")
-        elements();
+        binary_ ? elements_binary() : elements();
       else if (section == "NodeData" || section == "ElementData")
         data(section == "NodeData");
       else if (section == "MeshFormat")
@@ -190,12 +191,165 @@ class MshParser {
     const auto version = s_.next_token();
     if (version != "4.1") s_.expected("MSH version 4.1", version);
     const auto type = s_.next_token();
-    if (type == "1") s_.expected("file type 0 (ASCII; binary MSH is not supported)", type);
-    if (type != "0") s_.expected("file type 0 (ASCII)", type);
+    if (type != "0" && type != "1") s_.expected("file type 0 (ASCII) or 1 (binary)", type);
+    binary_ = type == "1";
     const auto size = s_.next_token();
     if (size != "8") s_.expected("data size 8", size);
     end_of_line("the data size");
+    if (binary_) {
+      begin_binary();
+      if (get<std::int32_t>("the binary integer 1") != 1)
+        s_.fail("expected the binary integer 1 after the version line (a big-endian file is not supported)");
+      end_binary();
+    }
     end_section("MeshFormat");
+  }
+
+  // ---------------------------------------------------------------------------------- binary data
+  void begin_binary() { at_ = s_.offset(); }
+  void end_binary() { s_.resume_at(at_); }
+  template <class T>
+  T get(std::string_view what) {
+    if (at_ > size_ || size_ - at_ < sizeof(T))
+      s_.fail("expected " + std::string(what) + " at byte " + std::to_string(at_) + ", found the end of the file");
+    T v;
+    std::memcpy(&v, text_.data() + at_, sizeof v);
+    at_ += sizeof v;
+    return v;
+  }
+  // A size_t count that the rest of the file can hold, `bytes` per entry at least.
+  std::int64_t get_count(std::string_view what, std::size_t bytes = 4) {
+    const auto v = get<std::uint64_t>(what);
+    if (v > (size_ - std::min(at_, size_)) / bytes)
+      s_.fail("expected " + std::string(what) + " that a file of " + std::to_string(size_) + " bytes can hold, found " +
+              std::to_string(v) + " at byte " + std::to_string(at_ - 8));
+    return static_cast<std::int64_t>(v);
+  }
+  std::int64_t get_tag(std::string_view what, std::int64_t max = kMaxTag) {
+    const auto v = get<std::uint64_t>(what);
+    if (v < 1 || v > static_cast<std::uint64_t>(max))
+      s_.fail("expected " + std::string(what) + ", found " + std::to_string(v) + " at byte " + std::to_string(at_ - 8));
+    return static_cast<std::int64_t>(v);
+  }
+  int get_small(std::string_view what, std::int64_t lo, std::int64_t hi) {
+    const auto v = get<std::int32_t>(what);
+    if (v < lo || v > hi)
+      s_.fail("expected " + std::string(what) + ", found " + std::to_string(v) + " at byte " + std::to_string(at_ - 4));
+    return v;
+  }
+
+  void entities_binary() {
+    begin_binary();
+    std::array<std::int64_t, 4> counts{};
+    for (auto& c : counts) c = get_count("an entity count");
+    for (int dim = 0; dim < 4; ++dim) {
+      for (std::int64_t i = 0; i < counts[static_cast<std::size_t>(dim)]; ++i) {
+        const auto t = get_small("an entity tag (a positive integer)", 1, kMaxSmallTag);
+        for (int k = 0; k < (dim == 0 ? 3 : 6); ++k) (void)get<double>("a bounding box coordinate");
+        const auto physicals = get_count("the number of physical tags");
+        std::int32_t first = 0;
+        for (std::int64_t p = 0; p < physicals; ++p) {
+          const auto v = get<std::int32_t>("a physical tag");
+          if (v == 0 || v == std::numeric_limits<std::int32_t>::min()) s_.fail("expected a physical tag, found 0");
+          if (p == 0) first = std::abs(v);
+        }
+        if (dim > 0) {
+          const auto bounding = get_count("the number of bounding entities");
+          for (std::int64_t b = 0; b < bounding; ++b) (void)get<std::int32_t>("a bounding entity tag");
+        }
+        entity_physical_[static_cast<std::size_t>(dim)][t] = first;
+      }
+    }
+    end_binary();
+    have_entities_ = true;
+    end_section("Entities");
+  }
+
+  void nodes_binary() {
+    if (have_nodes_) s_.fail("expected one $Nodes section, found a second one");
+    begin_binary();
+    const auto blocks = get_count("the number of node blocks");
+    const auto total = get_count("the number of nodes", 32);
+    const auto min = static_cast<std::int64_t>(get<std::uint64_t>("the smallest node tag"));
+    const auto max = static_cast<std::int64_t>(get<std::uint64_t>("the largest node tag"));
+    node_map_.reset(min, max, static_cast<std::size_t>(total));
+    std::vector<double> xyz;
+    xyz.reserve(static_cast<std::size_t>(total) * 3);
+    std::vector<std::int64_t> tags;
+    tags.reserve(static_cast<std::size_t>(total));
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const int dim = get_small("an entity dimension (0 to 3)", 0, 3);
+      (void)get_small("an entity tag (a positive integer)", 1, kMaxSmallTag);
+      const int parametric = get_small("0 or 1 (parametric)", 0, 1);
+      const auto n = get_count("the number of nodes in the block", 32);
+      if (static_cast<std::int64_t>(tags.size()) + n > total)
+        s_.fail("expected at most " + number_text(total) + " nodes (the $Nodes header), found more");
+      for (std::int64_t i = 0; i < n; ++i) {
+        const auto t = get_tag("a node tag (a positive integer)");
+        if (!node_map_.insert(t, static_cast<std::int64_t>(tags.size())))
+          s_.fail("node tag " + number_text(t) + " is defined twice");
+        tags.push_back(t);
+      }
+      const int extra = parametric ? dim : 0;
+      for (std::int64_t i = 0; i < n; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          const auto v = get<double>("a node coordinate");
+          if (!std::isfinite(v)) s_.fail("expected a finite coordinate at byte " + std::to_string(at_ - 8));
+          xyz.push_back(v);
+        }
+        for (int k = 0; k < extra; ++k) (void)get<double>("a parametric coordinate");
+      }
+    }
+    if (static_cast<std::int64_t>(tags.size()) != total)
+      s_.fail("expected " + number_text(total) + " nodes (the $Nodes header), found " + std::to_string(tags.size()));
+    end_binary();
+    end_section("Nodes");
+    store_nodes(tags, xyz);
+  }
+
+  void elements_binary() {
+    if (have_elements_) s_.fail("expected one $Elements section, found a second one");
+    if (!have_nodes_) s_.fail("expected $Nodes before $Elements");
+    begin_binary();
+    const auto blocks = get_count("the number of element blocks");
+    const auto total = get_count("the number of elements", 24);
+    const auto min = static_cast<std::int64_t>(get<std::uint64_t>("the smallest element tag"));
+    const auto max = static_cast<std::int64_t>(get<std::uint64_t>("the largest element tag"));
+    TagMap seen;
+    seen.reset(min, max, static_cast<std::size_t>(total));
+    volumes_.reserve(static_cast<std::size_t>(total));
+    std::int64_t read = 0;
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const int dim = get_small("an entity dimension (0 to 3)", 0, 3);
+      const auto entity = get_small("an entity tag (a positive integer)", 1, kMaxSmallTag);
+      const auto type = get<std::int32_t>("an element type");
+      const int nodes = block_nodes(dim, type, std::to_string(type));
+      const auto n = get_count("the number of elements in the block", 8 * static_cast<std::size_t>(nodes + 1));
+      if (read + n > total)
+        s_.fail("expected at most " + number_text(total) + " elements (the $Elements header), found more");
+      read += n;
+      const std::int32_t physical = physical_of(dim, entity);
+      auto* list = dim < 2 ? nullptr : dim == 3 ? &volumes_ : &faces_;
+      if (dim < 2) (dim == 0 ? skipped_points_ : skipped_lines_) += static_cast<std::size_t>(n);
+      const auto cell = dim == 3 ? msh::cell_type(type) : std::nullopt;
+      std::array<std::int64_t, 8> node{};
+      for (std::int64_t i = 0; i < n; ++i) {
+        const auto t = get_tag("an element tag (a positive integer)");
+        if (!seen.insert(t, 0)) s_.fail("element tag " + number_text(t) + " is defined twice");
+        for (int k = 0; k < nodes; ++k)
+          node[static_cast<std::size_t>(k)] =
+              node_index(t, static_cast<std::int64_t>(get<std::uint64_t>("a node tag")));
+        add_element(t, node, nodes, list, cell);
+        if (!list) continue;
+        list->type.push_back(cell ? static_cast<std::uint8_t>(*cell) : static_cast<std::uint8_t>(nodes));
+        list->physical.push_back(physical);
+      }
+    }
+    if (read != total)
+      s_.fail("expected " + number_text(total) + " elements (the $Elements header), found " + number_text(read));
+    end_binary();
+    end_section("Elements");
+    have_elements_ = true;
   }
 
   void physical_names() {
@@ -291,8 +445,12 @@ class MshParser {
     if (static_cast<std::int64_t>(tags.size()) != total)
       s_.fail("expected " + number_text(total) + " nodes (the $Nodes header), found " + std::to_string(tags.size()));
     end_section("Nodes");
-    // Points in ascending tag order: the map now gives a tag's point index. Usually the file is
-    // already in that order and the map already right.
+    store_nodes(tags, xyz);
+  }
+
+  // Points in ascending tag order: the map then gives a tag's point index. Usually the file is
+  // already in that order and the map already right.
+  void store_nodes(const std::vector<std::int64_t>& tags, std::vector<double>& xyz) {
     have_nodes_ = true;
     if (std::is_sorted(tags.begin(), tags.end())) {
       points_ = std::move(xyz);
@@ -330,17 +488,7 @@ class MshParser {
       const auto type_token = s_.next_token();
       const auto type = to_integer(type_token);
       if (!type) s_.expected("an element type", type_token);
-      const int nodes = msh::node_count(static_cast<int>(std::clamp<std::int64_t>(*type, 0, 1000)));
-      if (nodes == 0)
-        s_.expected(
-            "a linear element type (2 triangle, 3 quadrangle, 4 tetrahedron, 5 hexahedron, 6 prism, 7 "
-            "pyramid), not the " +
-                std::string(msh::type_name(static_cast<int>(std::clamp<std::int64_t>(*type, 0, 1000)))),
-            type_token);
-      const int type_dim = *type == msh::kPoint ? 0 : *type == msh::kLine ? 1 : *type <= msh::kQuadrangle ? 2 : 3;
-      if (type_dim != dim)
-        s_.fail("expected elements of dimension " + std::to_string(dim) + " in this block, found the " +
-                std::string(msh::type_name(static_cast<int>(*type))));
+      const int nodes = block_nodes(dim, *type, type_token);
       const auto n = count("the number of elements in the block");
       end_of_line("the number of elements in the block");
       if (read + n > total)
@@ -366,6 +514,40 @@ class MshParser {
     have_elements_ = true;
   }
 
+  // The node count of a block's element type, which must be linear and of the block's dimension.
+  int block_nodes(int dim, std::int64_t type, std::string_view type_token) {
+    const int nodes = msh::node_count(static_cast<int>(std::clamp<std::int64_t>(type, 0, 1000)));
+    if (nodes == 0)
+      s_.expected(
+          "a linear element type (2 triangle, 3 quadrangle, 4 tetrahedron, 5 hexahedron, 6 prism, 7 "
+          "pyramid), not the " +
+              std::string(msh::type_name(static_cast<int>(std::clamp<std::int64_t>(type, 0, 1000)))),
+          type_token);
+    const int type_dim = type == msh::kPoint ? 0 : type == msh::kLine ? 1 : type <= msh::kQuadrangle ? 2 : 3;
+    if (type_dim != dim)
+      s_.fail("expected elements of dimension " + std::to_string(dim) + " in this block, found the " +
+              std::string(msh::type_name(static_cast<int>(type))));
+    return nodes;
+  }
+
+  // The point index of node `tag`, which element `t` names.
+  std::int64_t node_index(std::int64_t t, std::int64_t tag) {
+    const auto index = node_map_.find(tag);
+    if (index < 0)
+      s_.fail("element " + number_text(t) + " names node " + number_text(tag) + ", which $Nodes does not define");
+    return index;
+  }
+
+  // Element `t` with the point indices `node` (file order) into `list`, in VTK order.
+  static void add_element(std::int64_t t, const std::array<std::int64_t, 8>& node, int nodes, ElementList* list,
+                          std::optional<CellType> cell) {
+    if (!list) return;
+    list->tag.push_back(t);
+    for (int i = 0; i < nodes; ++i)
+      list->nodes.push_back(node[static_cast<std::size_t>(cell ? msh::vtk_node(*cell, i) : i)]);
+    list->offsets.push_back(static_cast<std::int64_t>(list->nodes.size()));
+  }
+
   void element_line(TagMap& seen, int nodes, ElementList* list, std::optional<CellType> cell) {
     need_line("an element: tag and its nodes");
     const auto t = tag("an element tag (a positive integer)");
@@ -375,17 +557,10 @@ class MshParser {
       const auto token = s_.next_token();
       const auto v = to_integer(token);
       if (!v) s_.expected("a node tag (" + std::to_string(nodes) + " per element)", token);
-      const auto index = node_map_.find(*v);
-      if (index < 0)
-        s_.fail("element " + number_text(t) + " names node " + number_text(*v) + ", which $Nodes does not define");
-      node[static_cast<std::size_t>(i)] = index;
+      node[static_cast<std::size_t>(i)] = node_index(t, *v);
     }
     if (!s_.at_end_of_line()) end_of_line("the " + std::to_string(nodes) + " nodes of element " + number_text(t));
-    if (!list) return;
-    list->tag.push_back(t);
-    for (int i = 0; i < nodes; ++i)
-      list->nodes.push_back(node[static_cast<std::size_t>(cell ? msh::vtk_node(*cell, i) : i)]);
-    list->offsets.push_back(static_cast<std::int64_t>(list->nodes.size()));
+    add_element(t, node, nodes, list, cell);
   }
 
   std::int32_t physical_of(int dim, std::int32_t entity) {
@@ -443,7 +618,19 @@ class MshParser {
     const bool duplicate =
         name.empty() || std::any_of(arrays.begin(), arrays.end(), [&](const auto& a) { return a.name == name; });
     DataArray array{name, static_cast<int>(components), {}, {}};
-    for (std::int64_t i = 0; i < entries; ++i) {
+    if (binary_) {  // int tag, then the values
+      begin_binary();
+      for (std::int64_t i = 0; i < entries; ++i) {
+        const auto t = get_small(node_data ? "a node tag (a positive integer)" : "an element tag (a positive integer)",
+                                 1, kMaxSmallTag);
+        if (node_data && node_map_.find(t) < 0)
+          s_.fail("expected a node tag that $Nodes defines, found " + number_text(t));
+        array.tags.push_back(t);
+        for (std::int64_t k = 0; k < components; ++k) array.values.push_back(get<double>("a value"));
+      }
+      end_binary();
+    }
+    for (std::int64_t i = 0; i < (binary_ ? 0 : entries); ++i) {
       need_line("a data entry: tag and values");
       const auto t = tag(node_data ? "a node tag (a positive integer)" : "an element tag (a positive integer)");
       if (node_data && node_map_.find(t) < 0)
@@ -629,7 +816,10 @@ class MshParser {
   }
 
   TextScanner s_;
+  std::string_view text_;
   std::size_t size_;
+  std::size_t at_ = 0;  // the next binary byte
+  bool binary_ = false;
   MshReadNotes* notes_;
   std::map<std::pair<int, std::int32_t>, std::string> names_;
   std::array<std::unordered_map<std::int32_t, std::int32_t>, 4> entity_physical_;

@@ -1,4 +1,4 @@
-// writers.msh core: a VolumeMesh as Gmsh MSH 4.1 ASCII.
+// writers.msh core: a VolumeMesh as Gmsh MSH 4.1, ASCII or binary.
 #include "mesh_check.hpp"
 #include "msh.hpp"
 #include "msh_elements.hpp"
@@ -11,6 +11,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +20,15 @@ namespace basinmesh {
 namespace {
 
 [[noreturn]] void invalid(const std::string& message) { throw std::invalid_argument("VolumeMesh: " + message); }
+
+// A value's bytes as binary MSH holds them: int for entity, type and data tags, size_t (8 bytes) for
+// counts, node and element tags, double for reals.
+template <class T>
+void binary(TextOutput& out, T v) {
+  out.bytes(&v, sizeof v);
+}
+void size(TextOutput& out, std::size_t v) { binary(out, static_cast<std::uint64_t>(v)); }
+void small(TextOutput& out, std::int64_t v) { binary(out, static_cast<std::int32_t>(v)); }
 
 std::string shortest(double v) {
   char buf[32];
@@ -43,10 +53,14 @@ struct Box {
       hi[static_cast<std::size_t>(k)] = std::max(hi[static_cast<std::size_t>(k)], p[k]);
     }
   }
-  void write(TextOutput& out) const {
+  void write(TextOutput& out, bool in_binary) const {
     const bool empty = lo[0] > hi[0];
-    for (double v : lo) out.put(' ').real(empty ? 0.0 : v);
-    for (double v : hi) out.put(' ').real(empty ? 0.0 : v);
+    for (const auto& side : {lo, hi})
+      for (double v : side)
+        if (in_binary)
+          binary(out, empty ? 0.0 : v);
+        else
+          out.put(' ').real(empty ? 0.0 : v);
   }
 };
 
@@ -84,10 +98,20 @@ int type_rank(int gmsh) { return gmsh - msh::kTetrahedron; }  // 4 5 6 7 -> 0 1 
 
 // `count` entries from the array, then `padding` entries of NaN (face elements: meshio wants every
 // element to have a value).
-void write_data(TextOutput& out, const char* section, const NamedArray& a, std::size_t count, std::size_t padding = 0) {
+void write_data(TextOutput& out, bool in_binary, const char* section, const NamedArray& a, std::size_t count,
+                std::size_t padding = 0) {
   out.text("$").text(section).text("\n1\n").text(quoted(a.name, "array name")).text("\n1\n0\n3\n0\n");
   out.integer(a.components).put('\n').integer(static_cast<std::int64_t>(count + padding)).put('\n');
   const auto n = static_cast<std::size_t>(a.components);
+  if (in_binary) {  // int tag, then the values
+    for (std::size_t i = 0; i < count + padding; ++i) {
+      small(out, static_cast<std::int64_t>(i + 1));
+      for (std::size_t k = 0; k < n; ++k)
+        binary(out, i < count ? a.values[i * n + k] : std::numeric_limits<double>::quiet_NaN());
+    }
+    out.text("\n$End").text(section).put('\n');
+    return;
+  }
   for (std::size_t i = 0; i < count; ++i) {
     out.integer(static_cast<std::int64_t>(i + 1));
     for (std::size_t k = 0; k < n; ++k) out.put(' ').real(a.values[i * n + k]);
@@ -179,7 +203,14 @@ MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& p
 
   AtomicFile file(path);
   TextOutput out(file.temporary(), path);
-  out.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  const bool bin = options.binary;
+  if (bin) {
+    out.text("$MeshFormat\n4.1 1 8\n");
+    small(out, 1);
+    out.text("\n$EndMeshFormat\n");
+  } else {
+    out.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+  }
 
   const std::size_t groups = volume_names.size() + tags + (used[tags] ? 1 : 0);
   if (groups > 0) {
@@ -199,38 +230,57 @@ MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& p
 
   std::size_t surfaces = 0;
   for (char u : used) surfaces += u != 0 ? 1 : 0;
-  out.text("$Entities\n0 0 ").integer(static_cast<std::int64_t>(surfaces)).put(' ');
-  out.integer(static_cast<std::int64_t>(volumes)).put('\n');
-  for (std::size_t t = 0; t <= tags; ++t) {
-    if (!used[t]) continue;
-    out.integer(static_cast<std::int64_t>(t + 1));
-    surface_box[t].write(out);
-    out.text(" 1 ").integer(static_cast<std::int64_t>(t + 1)).text(" 0\n");
-  }
-  for (std::size_t v = 0; v < volumes; ++v) {
-    out.integer(static_cast<std::int64_t>(v + 1));
-    volume_box[v].write(out);
-    if (v < volume_names.size())
-      out.text(" 1 ").integer(static_cast<std::int64_t>(v + 1)).text(" 0\n");
+  // An entity: tag, bounding box, its physical group (tag `group`, none when 0), no bounding entities.
+  const auto entity = [&](std::size_t tag, const Box& box, std::size_t group) {
+    if (bin) {
+      small(out, static_cast<std::int64_t>(tag));
+      box.write(out, true);
+      size(out, group > 0 ? 1 : 0);
+      if (group > 0) small(out, static_cast<std::int64_t>(group));
+      size(out, 0);
+      return;
+    }
+    out.integer(static_cast<std::int64_t>(tag));
+    box.write(out, false);
+    if (group > 0)
+      out.text(" 1 ").integer(static_cast<std::int64_t>(group)).text(" 0\n");
     else
       out.text(" 0 0\n");
+  };
+  out.text("$Entities\n");
+  if (bin) {
+    for (std::size_t c : {std::size_t{0}, std::size_t{0}, surfaces, volumes}) size(out, c);
+  } else {
+    out.text("0 0 ").integer(static_cast<std::int64_t>(surfaces)).put(' ');
+    out.integer(static_cast<std::int64_t>(volumes)).put('\n');
   }
-  out.text("$EndEntities\n");
+  for (std::size_t t = 0; t <= tags; ++t)
+    if (used[t]) entity(t + 1, surface_box[t], t + 1);
+  for (std::size_t v = 0; v < volumes; ++v) entity(v + 1, volume_box[v], v < volume_names.size() ? v + 1 : 0);
+  out.text(bin ? "\n$EndEntities\n" : "$EndEntities\n");
 
   // Every node in one block of the first entity; node tag = point index + 1.
   out.text("$Nodes\n");
-  if (points == 0) {
+  const int node_dim = volumes > 0 ? 3 : 2;
+  const auto node_entity = volumes > 0 ? 1 : std::find(used.begin(), used.end(), 1) - used.begin() + 1;
+  if (bin) {
+    const std::size_t first = points > 0 ? 1 : 0;
+    for (std::size_t c : {first, points, first, points}) size(out, c);
+    if (points > 0) {
+      small(out, node_dim);
+      small(out, node_entity);
+      small(out, 0);
+      size(out, points);
+      for (std::size_t p = 1; p <= points; ++p) size(out, p);
+      out.bytes(mesh.points.data(), mesh.points.size() * sizeof(double));
+    }
+    out.put('\n');
+  } else if (points == 0) {
     out.text("0 0 0 0\n");
   } else {
     const auto n = static_cast<std::int64_t>(points);
     out.text("1 ").integer(n).text(" 1 ").integer(n).put('\n');
-    if (volumes > 0)
-      out.text("3 1 0 ");
-    else
-      out.text("2 ")
-          .integer(static_cast<std::int64_t>(std::find(used.begin(), used.end(), 1) - used.begin() + 1))
-          .text(" 0 ");
-    out.integer(n).put('\n');
+    out.integer(node_dim).put(' ').integer(node_entity).text(" 0 ").integer(n).put('\n');
     for (std::int64_t p = 1; p <= n; ++p) out.integer(p).put('\n');
     for (std::size_t p = 0; p < points; ++p)
       out.real(mesh.points[3 * p])
@@ -245,9 +295,36 @@ MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& p
   // Element tag = cell index + 1, then cells + face index + 1: reading sorts by tag back into mesh order.
   out.text("$Elements\n");
   const auto total = static_cast<std::int64_t>(cells + faces);
-  out.integer(static_cast<std::int64_t>(blocks.size())).put(' ').integer(total).put(' ');
-  out.integer(total > 0 ? 1 : 0).put(' ').integer(total).put('\n');
-  for (const auto& b : blocks) {
+  if (bin) {
+    for (std::int64_t c : {static_cast<std::int64_t>(blocks.size()), total, std::int64_t{total > 0 ? 1 : 0}, total})
+      size(out, static_cast<std::size_t>(c));
+    for (const auto& b : blocks) {
+      small(out, b.dim);
+      small(out, b.entity);
+      small(out, b.type);
+      size(out, b.members.size());
+      for (auto m : b.members) {
+        if (b.dim == 3) {
+          const auto c = static_cast<std::size_t>(m);
+          const auto type = static_cast<CellType>(mesh.cell_types[c]);
+          const auto* nodes = &mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c])];
+          size(out, c + 1);
+          for (int i = 0, n = basinmesh::node_count(type); i < n; ++i)
+            size(out, static_cast<std::size_t>(nodes[msh::vtk_node(type, i)] + 1));
+        } else {
+          const auto f = static_cast<std::size_t>(m);
+          size(out, cells + f + 1);
+          for (auto i = mesh.face_offsets[f]; i < mesh.face_offsets[f + 1]; ++i)
+            size(out, static_cast<std::size_t>(mesh.face_connectivity[static_cast<std::size_t>(i)] + 1));
+        }
+      }
+    }
+    out.put('\n');
+  } else {
+    out.integer(static_cast<std::int64_t>(blocks.size())).put(' ').integer(total).put(' ');
+    out.integer(total > 0 ? 1 : 0).put(' ').integer(total).put('\n');
+  }
+  for (const auto& b : std::span<const Block>(blocks.data(), bin ? 0 : blocks.size())) {
     out.integer(b.dim).put(' ').integer(b.entity).put(' ').integer(b.type).put(' ');
     out.integer(static_cast<std::int64_t>(b.members.size())).put('\n');
     if (b.dim == 3) {
@@ -273,9 +350,9 @@ MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& p
 
   if (options.data) {
     if (points > 0)
-      for (const auto& a : mesh.point_data) write_data(out, "NodeData", a, points);
+      for (const auto& a : mesh.point_data) write_data(out, bin, "NodeData", a, points);
     for (const auto& a : mesh.cell_data)
-      if (&a != layer && cells > 0) write_data(out, "ElementData", a, cells, faces);
+      if (&a != layer && cells > 0) write_data(out, bin, "ElementData", a, cells, faces);
   }
   out.close();
   MshWriteSummary summary{volumes, surfaces, groups, out.written()};

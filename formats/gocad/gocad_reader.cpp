@@ -7,6 +7,8 @@
 #include "manifold_builder.hpp"
 #include "text_scanner.hpp"
 
+#include <basinmesh/strings.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -446,13 +448,12 @@ void check_contacts(const BasinModel& model, const GocadReadReport& report, cons
                                 : std::string()));
 }
 
-std::string describe_read(const BasinModel& model, const GocadReadReport& r, const std::filesystem::path& path) {
+std::string describe_read(const BasinModel& model, const GocadReadReport& r) {
   auto names = [](const std::vector<Surface>& list) {
-    std::string out;
-    for (const auto& s : list) out += (out.empty() ? "" : ", ") + s.name;
-    return list.empty() ? std::string() : " (" + out + ")";
+    return list.empty() ? std::string()
+                        : " (" + join(list, ", ", [](const Surface& s) -> const std::string& { return s.name; }) + ")";
   };
-  std::string m = "read " + path.string() + ": GOCAD " + (r.model3d ? "Model3d" : "TSurf") + " '" + model.name + "', " +
+  std::string m = std::string("GOCAD ") + (r.model3d ? "Model3d" : "TSurf") + " '" + model.name + "', " +
                   std::to_string(r.objects) + " TSurf objects, " + thousands(r.vertices) + " vertices (" +
                   thousands(r.atoms) + " atoms), " + thousands(r.triangles) + " triangles in " +
                   std::to_string(r.parts) + " parts; " + std::to_string(model.horizons.size()) +

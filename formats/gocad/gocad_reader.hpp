@@ -44,8 +44,8 @@ BasinModel read_gocad(const std::filesystem::path& path, GocadReadReport* report
 void check_contacts(const BasinModel& model, const GocadReadReport& report, const std::filesystem::path& path,
                     double contact_tolerance = kContactTolerance);
 
-// One paragraph for ctx.info(): counts per role, border tags, units and CRS.
-std::string describe_read(const BasinModel& model, const GocadReadReport& report, const std::filesystem::path& path);
+// One paragraph for the "read PATH: ..." line: counts per role, border tags, units and CRS.
+std::string describe_read(const BasinModel& model, const GocadReadReport& report);
 
 // The cheap look at the first bytes: yes on a TSurf or Model3d signature, no on another
 // GOCAD object (PLine, VSet, TSolid, ...), unknown otherwise (the extension decides).

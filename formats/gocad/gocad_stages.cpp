@@ -4,23 +4,29 @@
 #include "model_builder.hpp"
 #include "tsurf_writer.hpp"
 
+#include <basinmesh/file_stages.hpp>
 #include <basinmesh/plugin.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <string>
 #include <vector>
 
 namespace basinmesh {
 
-class GocadReader final : public Stage {
+class GocadReader final : public FileReader {
  public:
   static StageDescriptor describe();
-  void run(RunContext& ctx) override;
+
+ protected:
+  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
 };
 
-class TSurfWriter final : public Stage {
+class TSurfWriter final : public FileWriter {
  public:
   static StageDescriptor describe();
-  void run(RunContext& ctx) override;
+
+ protected:
+  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
 };
 
 class ModelBuilder final : public Stage {
@@ -31,65 +37,59 @@ class ModelBuilder final : public Stage {
 };
 
 StageDescriptor GocadReader::describe() {
-  return StageDescriptor("readers.gocad", "A GOCAD TSurf (.ts) or Model3d (.ml) file as a basin model, z up")
-      .describe(
-          "Reads one or several TSurf objects, or a Model3d with its embedded TSurfs. ZPOSITIVE Depth is "
-          "negated so that z is elevation (crs.z_was_depth records it); units and CRS are kept as found. "
-          "Roles: a Model3d TFACE type containing 'fault' makes a fault, 'boundary' a boundary, anything "
-          "else a horizon (a lone .ts uses GEOLOGICAL_TYPE the same way). Boundary parts lying flat at the "
-          "model's top or bottom and spanning it become the first or last horizon; horizons are ordered by "
-          "area-weighted mean elevation, highest first. Every border edge is tagged with the other surface "
-          "it lies on: both end points at its vertices (to 1e-9 of the model's diagonal), else its end points "
-          "and middle on its triangles within contact_tolerance of the edge's length (an unsealed contact; "
-          "a horizon vertex whose border lies on one surface is then moved onto it, and the largest gap "
-          "closed is reported). With boundary surfaces, a horizon border edge on no surface is an error "
-          "naming the horizon and the place. PVRTX/PATOM "
-          "values become vertex arrays; ATOMs stay distinct vertices; TFACE parts become face_part.")
+  return descriptor(
+             "readers.gocad", "A GOCAD TSurf (.ts) or Model3d (.ml) file as a basin model, z up",
+             "Reads one or several TSurf objects, or a Model3d with its embedded TSurfs. ZPOSITIVE Depth is "
+             "negated so that z is elevation (crs.z_was_depth records it); units and CRS are kept as found. "
+             "Roles: a Model3d TFACE type containing 'fault' makes a fault, 'boundary' a boundary, anything "
+             "else a horizon (a lone .ts uses GEOLOGICAL_TYPE the same way). Boundary parts lying flat at the "
+             "model's top or bottom and spanning it become the first or last horizon; horizons are ordered by "
+             "area-weighted mean elevation, highest first. Every border edge is tagged with the other surface "
+             "it lies on: both end points at its vertices (to 1e-9 of the model's diagonal), else its end points "
+             "and middle on its triangles within contact_tolerance of the edge's length (an unsealed contact; "
+             "a horizon vertex whose border lies on one surface is then moved onto it, and the largest gap "
+             "closed is reported). With boundary surfaces, a horizon border edge on no surface is an error "
+             "naming the horizon and the place. PVRTX/PATOM "
+             "values become vertex arrays; ATOMs stay distinct vertices; TFACE parts become face_part.",
+             "the .ts or .ml file", {"GOCAD TSurf / Model3d", {".ts", ".ml"}, &gocad::identify_gocad})
       .output<BasinModel>("model", "the surfaces: horizons top to bottom, faults, boundaries, border edges tagged")
-      .path_param("path", "the .ts or .ml file to read")
       .param<double>("contact_tolerance", gocad::kContactTolerance,
                      "how far a border edge may stand off the surface it lies on, times its length")
       .range(0.0, 0.5)
       .param<std::string>("untagged_borders", "error",
                           "a model with boundary surfaces whose horizon has a border edge on no surface: error "
                           "(the place is named), or keep (a partial model)")
-      .choices({"error", "keep"})
-      .file_format({"GOCAD TSurf / Model3d", {".ts", ".ml"}, &gocad::identify_gocad});
+      .choices({"error", "keep"});
 }
 
-void GocadReader::run(RunContext& ctx) {
-  const auto path = ctx.params().path("path");
+std::string GocadReader::read(RunContext& ctx, const std::filesystem::path& path) {
   gocad::GocadReadReport report;
   const double contact_tolerance = ctx.params().real("contact_tolerance");
   auto model = gocad::read_gocad(path, &report, contact_tolerance);
   if (ctx.params().string("untagged_borders") == "error") gocad::check_contacts(model, report, path, contact_tolerance);
   ctx.check_cancelled();
   for (const auto& w : report.warnings) ctx.warn(w);
-  ctx.info(gocad::describe_read(model, report, path));
-  ctx.progress(1.0);
+  auto summary = gocad::describe_read(model, report);
   ctx.out("model", std::move(model));
+  return summary;
 }
 
 StageDescriptor TSurfWriter::describe() {
-  return StageDescriptor("writers.tsurf", "Surfaces of a basin model as GOCAD TSurf 1 objects in one .ts file")
-      .describe(
-          "One TSurf object per surface (horizons top to bottom, faults, boundaries), or the one named by "
-          "'surface'. HEADER name and basinmesh_role/basinmesh_model keys (GOCAD keeps unknown header keys), "
-          "the CRS block with ZPOSITIVE as the source had it (depth written as depth again), "
-          "GEOLOGICAL_TYPE, PROPERTIES/ESIZES and PVRTX when the surface has vertex arrays, one TFACE per "
-          "part, VRTX/TRGL, END. Numbers in shortest round-trip form: readers.gocad reads the file back "
-          "with the same vertices bit for bit, triangles, arrays, names, roles and order.")
+  return descriptor("writers.tsurf", "Surfaces of a basin model as GOCAD TSurf 1 objects in one .ts file",
+                    "One TSurf object per surface (horizons top to bottom, faults, boundaries), or the one named by "
+                    "'surface'. HEADER name and basinmesh_role/basinmesh_model keys (GOCAD keeps unknown header keys), "
+                    "the CRS block with ZPOSITIVE as the source had it (depth written as depth again), "
+                    "GEOLOGICAL_TYPE, PROPERTIES/ESIZES and PVRTX when the surface has vertex arrays, one TFACE per "
+                    "part, VRTX/TRGL, END. Numbers in shortest round-trip form: readers.gocad reads the file back "
+                    "with the same vertices bit for bit, triangles, arrays, names, roles and order.",
+                    "the .ts file", {"GOCAD TSurf", {".ts"}, nullptr})
       .input<BasinModel>("model", "the basin model to write")
-      .path_param("path", "the .ts file to write (replaced whole, never left half-written)")
-      .param<std::string>("surface", "", "the name of the one surface to write; empty: every surface")
-      .file_format({"GOCAD TSurf", {".ts"}, nullptr});
+      .param<std::string>("surface", "", "the name of the one surface to write; empty: every surface");
 }
 
-void TSurfWriter::run(RunContext& ctx) {
+std::string TSurfWriter::write(RunContext& ctx, const std::filesystem::path& path) {
   auto model = ctx.in<BasinModel>("model");
-  const auto path = ctx.params().path("path");
   const auto& surface = ctx.params().string("surface");
-  ctx.check_cancelled();
   gocad::write_tsurf(*model, path, surface);
   std::size_t count = 0, vertices = 0, triangles = 0;
   for (auto role : {SurfaceRole::horizon, SurfaceRole::fault, SurfaceRole::boundary})
@@ -99,10 +99,8 @@ void TSurfWriter::run(RunContext& ctx) {
         vertices += s.mesh.n_vertices();
         triangles += s.mesh.n_faces();
       }
-  ctx.progress(1.0);
-  ctx.info("wrote " + path.string() + ": " + std::to_string(count) + " TSurf objects, " + std::to_string(vertices) +
-           " vertices, " + std::to_string(triangles) + " triangles, ZPOSITIVE " +
-           (model->crs.z_was_depth ? "Depth" : "Elevation"));
+  return std::to_string(count) + " TSurf objects, " + std::to_string(vertices) + " vertices, " +
+         std::to_string(triangles) + " triangles, ZPOSITIVE " + (model->crs.z_was_depth ? "Depth" : "Elevation");
 }
 
 StageDescriptor ModelBuilder::describe() {
@@ -145,8 +143,10 @@ void ModelBuilder::run(RunContext& ctx) {
                   std::to_string(model.faults.size()) + " faults, " + std::to_string(model.boundaries.size()) +
                   " boundaries; horizon border edges " + std::to_string(report.borders.tagged[0]) + " tagged / " +
                   std::to_string(report.borders.untagged[0]) + " untagged";
+  std::vector<std::string> named;
   for (std::size_t i = 0; i < inputs.size() && i < sources.size(); ++i)
-    m += (i ? ", " : "; ") + sources[i] + " as " + role_names[i];
+    named.push_back(sources[i] + " as " + role_names[i]);
+  if (!named.empty()) m += "; " + join(named, ", ");
   ctx.info(m);
   ctx.progress(1.0);
   ctx.out("model", std::move(model));

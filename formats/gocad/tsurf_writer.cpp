@@ -1,6 +1,7 @@
 #include "tsurf_writer.hpp"
 
 #include <basinmesh/atomic_file.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <algorithm>
 #include <array>
@@ -124,14 +125,15 @@ void write_surface(std::string& out, const BasinModel& model, const Surface& s) 
 
 std::vector<const Surface*> selected(const BasinModel& model, std::string_view name) {
   std::vector<const Surface*> list;
-  std::string names;
+  std::vector<std::string> names;
   for (auto role : {SurfaceRole::horizon, SurfaceRole::fault, SurfaceRole::boundary})
     for (const auto& s : model.surfaces(role)) {
       if (name.empty() || s.name == name) list.push_back(&s);
-      names += (names.empty() ? "" : ", ") + s.name;
+      names.push_back(s.name);
     }
   if (!name.empty() && list.empty())
-    throw std::invalid_argument("the model has no surface '" + std::string(name) + "' (it has: " + names + ")");
+    throw std::invalid_argument("the model has no surface '" + std::string(name) + "' (it has: " + join(names, ", ") +
+                                ")");
   return list;
 }
 

@@ -322,20 +322,7 @@ VolumeMesh build_volume_mesh(const Deck& deck, const MeshOptions& options, MeshR
           mesh.connectivity.insert(mesh.connectivity.end(), e.nodes.begin(),
                                    e.nodes.begin() + static_cast<std::ptrdiff_t>(count));
           mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
-          switch (e.type) {
-            case CellType::hexahedron:
-              ++report.hexahedra;
-              break;
-            case CellType::wedge:
-              ++report.wedges;
-              break;
-            case CellType::pyramid:
-              ++report.pyramids;
-              break;
-            case CellType::tetra:
-              ++report.tetrahedra;
-              break;
-          }
+          report.elements.add(e.type);
           ai.values.push_back(static_cast<double>(i));
           aj.values.push_back(static_cast<double>(j));
           ak.values.push_back(static_cast<double>(k));

@@ -36,14 +36,14 @@ struct MeshOptions {
 };
 
 struct MeshReport {
-  std::int64_t cells = 0;                                                // NX*NY*NZ
-  std::int64_t active = 0;                                               // ACTNUM
-  std::int64_t collapsed = 0;                                            // active, zero volume: left out
-  std::int64_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;  // elements written
-  std::int64_t split = 0;                                                // cells written as more than one element
-  std::int64_t inverted = 0;  // negative trilinear volume (after orienting the grid)
-  std::int64_t twisted = 0;   // positive volume, but a corner Jacobian of the wrong sign
-  bool left_handed = false;   // i, j, k left-handed in (x, y, z up): nodes reordered
+  std::int64_t cells = 0;      // NX*NY*NZ
+  std::int64_t active = 0;     // ACTNUM
+  std::int64_t collapsed = 0;  // active, zero volume: left out
+  CellCounts elements;         // elements written
+  std::int64_t split = 0;      // cells written as more than one element
+  std::int64_t inverted = 0;   // negative trilinear volume (after orienting the grid)
+  std::int64_t twisted = 0;    // positive volume, but a corner Jacobian of the wrong sign
+  bool left_handed = false;    // i, j, k left-handed in (x, y, z up): nodes reordered
   bool mapaxes_applied = false;
   std::int64_t fault_faces = 0;  // tagged polygons
 };

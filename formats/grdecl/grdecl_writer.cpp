@@ -1,6 +1,7 @@
 #include "grdecl_writer.hpp"
 
 #include <basinmesh/atomic_file.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <algorithm>
 #include <array>
@@ -28,8 +29,7 @@ std::string cell_name(std::int64_t i, std::int64_t j, std::int64_t k) {
 const NamedArray& index_array(const VolumeMesh& mesh, const char* name) {
   const auto* a = mesh.find_cell_data(name);
   if (!a) {
-    std::string found;
-    for (const auto& c : mesh.cell_data) found += (found.empty() ? "" : ", ") + c.name;
+    const auto found = join(mesh.cell_data, ", ", [](const NamedArray& c) -> const std::string& { return c.name; });
     incompatible(std::string("cell arrays i, j, k are required; cell array '") + name +
                  "' is missing (cell arrays: " + (found.empty() ? "none" : found) + ")");
   }

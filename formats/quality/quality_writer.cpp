@@ -1,31 +1,30 @@
 // writers.quality: a quality report as JSON (every summary with its histogram) or CSV (a row per metric).
-#include <basinmesh/atomic_file.hpp>
 #include <basinmesh/data/quality_report.hpp>
+#include <basinmesh/file_stages.hpp>
 #include <basinmesh/plugin.hpp>
 
 namespace basinmesh {
 
-class QualityWriter final : public Stage {
+class QualityWriter final : public FileWriter {
  public:
   static StageDescriptor describe() {
-    return StageDescriptor("writers.quality", "A quality report as JSON or CSV")
-        .describe(
-            "JSON: the report's scalars and every metric's summary (count, min, max, mean, P1, P5, median, P95 and "
-            "its fixed-bin histogram). CSV: one row per metric summary, for diffing two runs. The format follows "
-            "the extension (.json or .csv).")
-        .input<QualityReport>("report", "the report to write")
-        .path_param("path", "the .json or .csv file to write (replaced whole, never left half-written)")
-        .file_format({"basinmesh quality report", {".json", ".csv"}, nullptr});
+    return descriptor(
+               "writers.quality", "A quality report as JSON or CSV",
+               "JSON: the report's scalars and every metric's summary (count, min, max, mean, P1, P5, median, P95 and "
+               "its fixed-bin histogram). CSV: one row per metric summary, for diffing two runs. The format follows "
+               "the extension (.json or .csv).",
+               "the .json or .csv file", {"basinmesh quality report", {".json", ".csv"}, nullptr})
+        .input<QualityReport>("report", "the report to write");
   }
 
-  void run(RunContext& ctx) override {
+ protected:
+  std::string write(RunContext& ctx, const std::filesystem::path& path) override {
     const auto report = ctx.in<QualityReport>("report");
-    const auto path = ctx.params().path("path");
     const std::string ext = path.extension().string();
     if (ext != ".json" && ext != ".csv")
       throw std::invalid_argument(path.string() + ": expected a .json or .csv extension, found '" + ext + "'");
-    AtomicFile::write(path, ext == ".json" ? report->to_json() : report->to_csv());
-    ctx.info("wrote " + path.string() + ": " + std::to_string(report->metrics.size()) + " metrics");
+    write_text(path, ext == ".json" ? report->to_json() : report->to_csv());
+    return std::to_string(report->metrics.size()) + " metrics";
   }
 };
 

@@ -365,13 +365,21 @@ void keep_first_error(vtkObject*, unsigned long, void* client, void* call) {
   if (message.empty() && call != nullptr) message = clean_vtk_message(static_cast<const char*>(call));
 }
 
-// Binary appended, raw, zlib, 64-bit ids and block headers: compact, exact, and big-mesh safe.
-void write_xml(vtkXMLWriter* writer, vtkDataObject* data, const AtomicFile& file) {
+// By default binary appended, raw, zlib, 64-bit ids and block headers: compact, exact, and big-mesh safe.
+void write_xml(vtkXMLWriter* writer, vtkDataObject* data, const AtomicFile& file,
+               VtuEncoding encoding = VtuEncoding::compressed) {
   writer->SetInputData(data);
   writer->SetFileName(file.temporary().c_str());
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
+  if (encoding == VtuEncoding::ascii) {
+    writer->SetDataModeToAscii();
+  } else {
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+  }
+  if (encoding == VtuEncoding::compressed)
+    writer->SetCompressorTypeToZLib();
+  else
+    writer->SetCompressorTypeToNone();
   writer->SetHeaderTypeToUInt64();
   writer->SetIdTypeToInt64();
   // Observers on the writer and its executive keep VTK's message for the
@@ -453,7 +461,7 @@ void write_vtp(const BasinModel& model, const std::filesystem::path& path) {
   file.commit();
 }
 
-void write_vtu(const VolumeMesh& mesh, const std::filesystem::path& path) {
+void write_vtu(const VolumeMesh& mesh, const std::filesystem::path& path, VtuEncoding encoding) {
   auto grid = to_unstructured_grid(mesh);
   AtomicFile file(path);
   std::optional<AtomicFile> faces;
@@ -462,13 +470,13 @@ void write_vtu(const VolumeMesh& mesh, const std::filesystem::path& path) {
     add_text(grid->GetFieldData(), "faces_file", {faces->target().filename().string()}, TextArrays::bytes);
   }
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  write_xml(writer, grid, file);
+  write_xml(writer, grid, file, encoding);
   if (!faces) {
     file.commit();
     return;
   }
   vtkNew<vtkXMLPolyDataWriter> faces_writer;
-  write_xml(faces_writer, to_face_polydata(mesh), *faces);
+  write_xml(faces_writer, to_face_polydata(mesh), *faces, encoding);
   // The companion first, so that a VTU on disk always has its faces complete;
   // if the VTU then fails, the companion of this failed write goes too.
   faces->commit();

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <cstdint>
 #include <filesystem>
 
 namespace basinmesh {
@@ -30,11 +31,16 @@ namespace basinmesh {
 // The companion file that write_vtu() writes the faces to: `<stem>_faces.vtp`.
 [[nodiscard]] std::filesystem::path faces_path(const std::filesystem::path& vtu_path);
 
+// How writers.vtu stores the arrays: appended raw binary, zlib-compressed (compressed) or
+// not (appended), or as text inside the XML (ascii).
+enum class VtuEncoding : std::uint8_t { compressed, appended, ascii };
+
 // Both write a temporary beside the target and rename it; on failure they
 // throw std::runtime_error naming the target and leave no file behind.
 void write_vtp(const BasinModel& model, const std::filesystem::path& path);
 // Also writes faces_path(path) when the mesh has tagged faces (committed
 // before the VTU, so a VTU on disk always has its companion complete).
-void write_vtu(const VolumeMesh& mesh, const std::filesystem::path& path);
+void write_vtu(const VolumeMesh& mesh, const std::filesystem::path& path,
+               VtuEncoding encoding = VtuEncoding::compressed);
 
 }  // namespace basinmesh

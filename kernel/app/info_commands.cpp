@@ -7,6 +7,7 @@
 #include <basinmesh/diagnostic.hpp>
 #include <basinmesh/json_writer.hpp>
 #include <basinmesh/session.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <iostream>
 
@@ -150,9 +151,7 @@ std::string md_range(const ParamSpec& p) {
       out = "<= " + bound(*p.max);
   }
   if (!p.choices.empty()) {
-    std::string list;
-    for (const auto& c : p.choices) list += (list.empty() ? "" : ", ") + md_code(c);
-    out += (out.empty() ? "" : "; ") + std::string("one of ") + list;
+    out += (out.empty() ? "" : "; ") + std::string("one of ") + join(p.choices, ", ", md_code);
   }
   if (is_list(p.type) && (p.min_items > 0 || p.max_items != SIZE_MAX)) {
     std::string items;
@@ -190,8 +189,7 @@ std::string describe_markdown(const Registry::Entry& e) {
   if (!d.doc().empty()) out += "\n" + md_text(d.doc()) + "\n";
   if (e.plugin) out += "\nPlugin `" + e.plugin->name + "` " + e.plugin->version + ".\n";
   if (const auto* f = d.format()) {
-    std::string extensions;
-    for (const auto& x : f->extensions) extensions += (extensions.empty() ? "" : ", ") + md_code(x);
+    const auto extensions = join(f->extensions, ", ", md_code);
     out += "\nFile format: " + md_text(f->name) + (extensions.empty() ? "" : " (" + extensions + ")") +
            (f->identify ? "; a file is recognised by its first bytes" : "") + ".\n";
   }

@@ -9,6 +9,7 @@
 #include <basinmesh/executor.hpp>
 #include <basinmesh/json_writer.hpp>
 #include <basinmesh/session.hpp>
+#include <basinmesh/strings.hpp>
 #include <basinmesh/validator.hpp>
 #include <basinmesh/workflow_edits.hpp>
 
@@ -242,8 +243,7 @@ int convert_command(const Args& args) {
     }
   }
   if (!writer) {
-    std::string list;
-    for (const auto& x : writable) list += (list.empty() ? "" : ", ") + x;
+    const auto list = join(writable, ", ");
     std::cerr << "basinmesh convert: no writer takes what " << reader->descriptor.id() << " reads and writes '" << ext
               << "'" << (list.empty() ? std::string() : " (it can be written as: " + list + ")") << "\n";
     return kUsage;

@@ -67,6 +67,24 @@ std::string_view to_string(CellType type) {
   return "unknown";
 }
 
+void CellCounts::add(CellType type) {
+  ++(type == CellType::tetra        ? tetrahedra
+     : type == CellType::hexahedron ? hexahedra
+     : type == CellType::wedge      ? wedges
+                                    : pyramids);
+}
+
+std::string CellCounts::describe(std::string_view wedge_word) const {
+  return std::to_string(hexahedra) + " hexahedra, " + std::to_string(wedges) + " " + std::string(wedge_word) + ", " +
+         std::to_string(pyramids) + " pyramids, " + std::to_string(tetrahedra) + " tetrahedra";
+}
+
+CellCounts VolumeMesh::cell_counts() const {
+  CellCounts counts;
+  for (auto type : cell_types) counts.add(static_cast<CellType>(type));
+  return counts;
+}
+
 void VolumeMesh::add_cell(CellType type, std::span<const std::int64_t> nodes) {
   if (static_cast<int>(nodes.size()) != node_count(type))
     throw std::invalid_argument("a " + std::string(to_string(type)) + " takes " + std::to_string(node_count(type)) +

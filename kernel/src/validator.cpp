@@ -1,3 +1,4 @@
+#include <basinmesh/strings.hpp>
 #include <basinmesh/validator.hpp>
 
 #include <algorithm>
@@ -133,13 +134,8 @@ struct Validator {
       }
       default:
         if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), text) == spec.choices.end()) {
-          error(
-              "bad-choice", where,
-              what + " cannot be '" + text + "'", did_you_mean(text, spec.choices, "choice") + " (one of: " + [&] {
-                std::string all;
-                for (const auto& c : spec.choices) all += (all.empty() ? "" : ", ") + c;
-                return all;
-              }() + ")");
+          error("bad-choice", where, what + " cannot be '" + text + "'",
+                did_you_mean(text, spec.choices, "choice") + " (one of: " + join(spec.choices, ", ") + ")");
           return std::nullopt;
         }
         (void)expected;
@@ -291,12 +287,7 @@ struct Validator {
         if (out->type_name != port->type_name) {
           std::string hint = "expected " + port->type_name + ", found " + out->type_name;
           auto candidates = producers_of(port->type_name, stage.id);
-          if (!candidates.empty())
-            hint += "; producers of " + port->type_name + ": " + [&] {
-              std::string all;
-              for (const auto& c : candidates) all += (all.empty() ? "" : ", ") + c;
-              return all;
-            }();
+          if (!candidates.empty()) hint += "; producers of " + port->type_name + ": " + join(candidates, ", ");
           error("type-mismatch", ref.where,
                 "input '" + b.port + "' of stage '" + stage.id + "' takes " + port->type_name + ", but '" + ref.stage +
                     "." + ref.port + "' gives " + out->type_name,

@@ -6,3 +6,6 @@ foreach(family ${families})
     add_subdirectory(${family})
   endif()
 endforeach()
+
+# The kernel's reader and writer stage bases, cell counts, join and enum choices.
+basinmesh_add_gtest(file_stages SOURCES file_stages_test.cpp)

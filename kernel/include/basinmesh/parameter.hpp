@@ -5,10 +5,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -49,6 +52,31 @@ struct ParamSpec {
   [[nodiscard]] bool required() const { return !default_value.has_value(); }
 };
 
+// A choice parameter's values as (name, enum value) pairs, for choice_param() and Params::choice().
+template <class E>
+class EnumChoices {
+ public:
+  EnumChoices(std::initializer_list<std::pair<std::string_view, E>> items) : items_(items) {}
+  [[nodiscard]] std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& [name, value] : items_) out.emplace_back(name);
+    return out;
+  }
+  [[nodiscard]] std::string_view name(E value) const {
+    for (const auto& [name, v] : items_)
+      if (v == value) return name;
+    throw std::invalid_argument("a value without a name among the choices");
+  }
+  [[nodiscard]] E value(std::string_view name) const {
+    for (const auto& [n, v] : items_)
+      if (n == name) return v;
+    throw std::invalid_argument("'" + std::string(name) + "' is not one of the choices");
+  }
+
+ private:
+  std::vector<std::pair<std::string_view, E>> items_;
+};
+
 // Values of a configured stage: every parameter of its descriptor, defaults
 // filled in, paths already resolved (against the workflow's folder).
 class BASINMESH_API Params {
@@ -66,6 +94,11 @@ class BASINMESH_API Params {
   [[nodiscard]] const std::vector<std::int64_t>& integers(const std::string& name) const;
   [[nodiscard]] const std::vector<double>& reals(const std::string& name) const;
   [[nodiscard]] const std::vector<std::string>& strings(const std::string& name) const;
+  // A choice parameter as its enum value.
+  template <class E>
+  [[nodiscard]] E choice(const std::string& name, const EnumChoices<E>& choices) const {
+    return choices.value(string(name));
+  }
 
  private:
   std::map<std::string, ParamValue> values_;

@@ -113,6 +113,12 @@ class BASINMESH_API StageDescriptor {
   StageDescriptor& required_param(std::string name, std::string doc) {
     return add_param(std::move(name), detail::param_type_of<T>(), std::nullopt, std::move(doc));
   }
+  // A choice parameter whose values name the enum values of `choices`; read it with Params::choice().
+  template <class E>
+  StageDescriptor& choice_param(std::string name, const EnumChoices<E>& choices, E default_value, std::string doc) {
+    param<std::string>(std::move(name), std::string(choices.name(default_value)), std::move(doc));
+    return this->choices(choices.names());
+  }
   // A file path, resolved against the workflow's folder (every reader and writer calls it `path`).
   StageDescriptor& path_param(std::string name, std::string doc);
   // Modifiers of the parameter added last.

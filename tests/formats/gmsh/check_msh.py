@@ -3,7 +3,8 @@
 
 BASINMESH_MSH_SAMPLE names msh_write_sample: it writes a few MSH files (a mixed
 mesh with one cell of each type, hexahedral and tetrahedral blocks, a mesh
-without layers) into a folder and prints each mesh as JSON. From that JSON this
+without layers), each as ASCII and as binary MSH (<stem>_binary.msh), into a
+folder and prints each mesh as JSON. From that JSON this
 script counts, on its own, the elements of every Gmsh type and of every
 physical group, then checks that
   * `gmsh FILE -check` reads every node and element and warns about nothing
@@ -13,6 +14,8 @@ physical group, then checks that
   * meshio reads the same points bit for bit, the same cells per type and
     groups, and every volume element has a positive volume computed here from
     meshio's nodes;
+  * meshio reads each binary file as the same points, cells and arrays as its
+    ASCII twin;
   * `basinmesh convert` of a bad MSH fails with the corpus message and leaves no
     output, and of a good one writes a VTU.
 """
@@ -157,6 +160,25 @@ def check_meshio(path, mesh, types, groups):
     return volumes
 
 
+def check_binary_twin(tmp, name):
+    """meshio reads <stem>_binary.msh as it reads <stem>.msh."""
+    import meshio
+    import numpy as np
+
+    ascii_name = name.replace("_binary.msh", ".msh")
+    a, b = meshio.read(os.path.join(tmp, ascii_name)), meshio.read(os.path.join(tmp, name))
+    check(np.array_equal(a.points, b.points), f"meshio {name}: points differ from {ascii_name}")
+    check([c.type for c in a.cells] == [c.type for c in b.cells], f"meshio {name}: cell blocks differ")
+    for ca, cb in zip(a.cells, b.cells):
+        check(np.array_equal(ca.data, cb.data), f"meshio {name}: {ca.type} connectivity differs")
+    check(sorted(a.cell_data) == sorted(b.cell_data), f"meshio {name}: cell data {sorted(b.cell_data)}")
+    for key in a.cell_data:
+        for da, db in zip(a.cell_data[key], b.cell_data.get(key, [])):
+            check(np.array_equal(np.asarray(da), np.asarray(db), equal_nan=True), f"meshio {name}: cell data {key}")
+    check(sorted(a.point_data) == sorted(b.point_data), f"meshio {name}: point data {sorted(b.point_data)}")
+    check(a.field_data.keys() == b.field_data.keys(), f"meshio {name}: physical names {b.field_data}")
+
+
 def check_cli(tmp):
     binary = os.environ.get("BASINMESH_BIN")
     source = os.environ.get("BASINMESH_SOURCE_DIR")
@@ -191,6 +213,8 @@ def main():
             types, groups = expected_counts(mesh)
             check_gmsh(path, mesh, types, groups)
             volumes = check_meshio(path, mesh, types, groups)
+            if name.endswith("_binary.msh"):
+                check_binary_twin(tmp, name)
             print(f"{name}: {len(mesh['points']) // 3} nodes, types {types}, groups {groups}, "
                   f"min volume {min(volumes):.6g}")
         check_cli(tmp)

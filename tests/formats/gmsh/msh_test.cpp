@@ -14,6 +14,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 
@@ -159,9 +160,74 @@ TEST_F(Msh, ForeignFeatures) {
 }
 
 TEST_F(Msh, CorpusOfBadFiles) {
+  // binary.msh is a binary MSH header with nothing after it.
   const auto cases =
       test::run_corpus("msh", ".msh", [](const fs::path& file) { (void)parse_msh(contents(file), file.filename()); });
   EXPECT_GE(cases, 15U);
+}
+
+MshWriteOptions binary_options() {
+  MshWriteOptions options;
+  options.binary = true;
+  return options;
+}
+
+TEST_F(Msh, BinaryReadsBackAsTheAsciiFileDoes) {
+  auto no_layer = test::hex_block(2, 1, 1);
+  no_layer.cell_data.clear();
+  const std::pair<const char*, VolumeMesh> meshes[] = {{"mixed", test::mixed_mesh()},
+                                                       {"block", test::hex_block(3, 2, 2)},
+                                                       {"tets", test::tetrahedralize(test::hex_block(2, 2, 1))},
+                                                       {"no_layer", no_layer},
+                                                       {"empty", VolumeMesh{}}};
+  for (const auto& [name, mesh] : meshes) {
+    SCOPED_TRACE(name);
+    const auto ascii = dir_ / (std::string(name) + ".msh"), binary = dir_ / (std::string(name) + "_binary.msh");
+    const auto ascii_summary = write_msh(mesh, ascii);
+    const auto binary_summary = write_msh(mesh, binary, binary_options());
+    EXPECT_EQ(binary_summary.volume_entities, ascii_summary.volume_entities);
+    EXPECT_EQ(binary_summary.physical_groups, ascii_summary.physical_groups);
+    EXPECT_EQ(binary_summary.bytes, fs::file_size(binary));
+    MshReadNotes ascii_notes, binary_notes;
+    const auto from_ascii = read_msh(ascii, &ascii_notes);
+    const auto from_binary = read_msh(binary, &binary_notes);
+    expect_same_mesh(from_binary, from_ascii);
+    expect_same_mesh(from_binary, mesh);
+    EXPECT_EQ(binary_notes.messages, ascii_notes.messages);
+  }
+}
+
+TEST_F(Msh, BinaryFileLayout) {
+  const auto mesh = test::mixed_mesh();
+  write_msh(mesh, dir_ / "b.msh", binary_options());
+  const auto text = contents(dir_ / "b.msh");
+  constexpr char kHeader[] = "$MeshFormat\n4.1 1 8\n\x01\0\0\0\n$EndMeshFormat\n";
+  EXPECT_TRUE(text.starts_with(std::string_view(kHeader, sizeof kHeader - 1)));
+  // Physical names and the section markers stay text.
+  EXPECT_NE(text.find("$PhysicalNames\n7\n3 1 \"layer_1\"\n"), std::string::npos);
+  for (const char* marker : {"\n$EndEntities\n$Nodes\n", "\n$EndNodes\n$Elements\n", "\n$EndElements\n"})
+    EXPECT_NE(text.find(marker), std::string::npos) << marker;
+  // $Nodes: 1 block, nodes, tags 1..n as size_t, then the block header and every coordinate.
+  const auto nodes = text.find("$Nodes\n") + 7;
+  std::uint64_t header[4];
+  std::memcpy(header, text.data() + nodes, sizeof header);
+  EXPECT_EQ(header[0], 1U);
+  EXPECT_EQ(header[1], mesh.point_count());
+  EXPECT_EQ(header[2], 1U);
+  EXPECT_EQ(header[3], mesh.point_count());
+  std::vector<double> xyz(mesh.points.size());
+  const auto coordinates = nodes + 32 + 12 + 8 + 8 * mesh.point_count();
+  std::memcpy(xyz.data(), text.data() + coordinates, xyz.size() * sizeof(double));
+  EXPECT_EQ(xyz, mesh.points);
+}
+
+TEST_F(Msh, TruncatedBinaryFilesFailCleanly) {
+  write_msh(test::mixed_mesh(), dir_ / "b.msh", binary_options());
+  const auto text = contents(dir_ / "b.msh");
+  for (std::size_t size = 0; size < text.find("$EndElements"); size += 7) {
+    SCOPED_TRACE(size);
+    EXPECT_THROW((void)parse_msh(std::string_view(text).substr(0, size), "cut.msh"), ParseError);
+  }
 }
 
 TEST_F(Msh, Identify) {
@@ -268,6 +334,19 @@ TEST_F(MshStages, WriteThenReadInAWorkflow) {
   EXPECT_NE(again.stages[0].messages[0].find("16 points, 3 cells (3 hexahedra"), std::string::npos)
       << again.stages[0].messages[0];
   EXPECT_EQ(contents(dir_ / "m.msh"), contents(dir_ / "n.msh"));
+}
+
+TEST_F(MshStages, BinaryInAWorkflow) {
+  const auto result =
+      run("basinmesh: 1\nstages:\n"
+          "  mesh: { type: testing.mesh, params: { cells: 3 } }\n"
+          "  ascii: { type: writers.msh, in: { mesh: mesh.mesh }, params: { path: a.msh } }\n"
+          "  binary: { type: writers.msh, in: { mesh: mesh.mesh }, params: { path: b.msh, binary: true } }\n");
+  ASSERT_EQ(result.status, StageStatus::ok) << result.error;
+  EXPECT_TRUE(result.stages[2].messages[0].ends_with(" bytes, binary")) << result.stages[2].messages[0];
+  EXPECT_FALSE(result.stages[1].messages[0].ends_with(" bytes, binary"));
+  EXPECT_TRUE(contents(dir_ / "b.msh").starts_with("$MeshFormat\n4.1 1 8\n"));
+  expect_same_mesh(read_msh(dir_ / "b.msh"), read_msh(dir_ / "a.msh"));
 }
 
 TEST_F(MshStages, BadFileFailsTheStageNamingTheLine) {

@@ -1,5 +1,5 @@
-// Writes the MSH files that check_msh.py gives to Gmsh and meshio, and prints
-// what they hold as JSON: {"<file>": mesh, ...}.
+// Writes the MSH files (ASCII, and binary as <stem>_binary.msh) that check_msh.py
+// gives to Gmsh and meshio, and prints what they hold as JSON: {"<file>": mesh, ...}.
 #include "mesh_samples.hpp"
 #include "msh.hpp"
 
@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
     for (const auto& [name, mesh] : meshes) {
       basinmesh::write_msh(mesh, dir / name);
       json.key(name).raw(basinmesh::test::to_json(mesh));
+      // The same mesh as binary MSH: <stem>_binary.msh.
+      const auto binary = std::filesystem::path(name).stem().string() + "_binary.msh";
+      basinmesh::MshWriteOptions options;
+      options.binary = true;
+      basinmesh::write_msh(mesh, dir / binary, options);
+      json.key(binary).raw(basinmesh::test::to_json(mesh));
     }
     json.end_object();
     std::cout << json.str() << '\n';

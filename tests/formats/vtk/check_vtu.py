@@ -2,7 +2,8 @@
 """Independent readers of what writers.vtu writes: VTK's Python bindings and meshio.
 
 BASINMESH_VTK_SAMPLE names the vtk_write_sample program: it writes a small mixed
-mesh (hexahedron, wedge, pyramid, tetrahedron) to a VTU plus its _faces.vtp and
+mesh (hexahedron, wedge, pyramid, tetrahedron) to a VTU plus its _faces.vtp, in
+each encoding of writers.vtu (zlib-compressed appended, raw appended, ascii), and
 prints the mesh as JSON. Both readers must return exactly those points (bit for
 bit), cells, arrays and field data.
 """
@@ -123,6 +124,15 @@ def check_with_meshio(path, expected, np):
     check(texts(mesh.field_data["crs_axis_units"]) == expected["crs"]["axis_units"], "meshio: crs_axis_units")
 
 
+# writers.vtu's encodings: what each file shows (mark, present).
+ENCODINGS = {
+    "default": [(b'compressor="vtkZLibDataCompressor"', True), (b'<AppendedData encoding="raw">', True)],
+    "compressed": [(b'compressor="vtkZLibDataCompressor"', True), (b'<AppendedData encoding="raw">', True)],
+    "appended": [(b"compressor=", False), (b'<AppendedData encoding="raw">', True), (b'format="appended"', True)],
+    "ascii": [(b"compressor=", False), (b"<AppendedData", False), (b'format="ascii"', True)],
+}
+
+
 def main():
     sample = os.environ.get("BASINMESH_VTK_SAMPLE")
     if not sample or not os.path.exists(sample):
@@ -137,19 +147,28 @@ def main():
         return 1
 
     with tempfile.TemporaryDirectory() as folder:
-        path = os.path.join(folder, "sample.vtu")
-        run = subprocess.run([sample, path], capture_output=True, text=True)
-        if run.returncode != 0:
-            print(f"vtk_write_sample failed ({run.returncode}): {run.stderr}")
-            return 1
-        expected = json.loads(run.stdout)
-        check_with_vtk(path, expected, np)
-        check_with_meshio(path, expected, np)
+        for encoding, marks in ENCODINGS.items():
+            path = os.path.join(folder, f"sample_{encoding}.vtu")
+            args = [sample, path] + ([encoding] if encoding != "default" else [])
+            run = subprocess.run(args, capture_output=True, text=True)
+            if run.returncode != 0:
+                print(f"vtk_write_sample {encoding} failed ({run.returncode}): {run.stderr}")
+                return 1
+            expected = json.loads(run.stdout)
+            for file in (path, expected["faces_file"]):
+                head = open(file, "rb").read()
+                for mark, present in marks:
+                    check((mark in head) == present,
+                          f"{encoding}: {os.path.basename(file)} {'lacks' if present else 'has'} {mark!r}")
+            before = len(failures)
+            check_with_vtk(path, expected, np)
+            check_with_meshio(path, expected, np)
+            failures[before:] = [f"{encoding}: {f}" for f in failures[before:]]
 
     for f in failures:
         print("FAIL:", f)
     if not failures:
-        print("ok: VTK and meshio read the VTU back exactly")
+        print("ok: VTK and meshio read the VTU back exactly, in every encoding")
     return 1 if failures else 0
 
 

@@ -1,5 +1,5 @@
-// Writes the sample volume mesh to OUT.vtu (and OUT_faces.vtp) and prints the
-// mesh as JSON on stdout: what check_vtu.py compares the files against.
+// Writes the sample volume mesh to OUT.vtu (and OUT_faces.vtp) in the given
+// encoding (compressed by default) and prints the mesh as JSON on stdout: what check_vtu.py compares the files against.
 #include "vtk_conversion.hpp"
 #include "vtk_sample.hpp"
 
@@ -7,6 +7,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 namespace {
 
@@ -39,13 +40,17 @@ void write_arrays(JsonWriter& json, std::string_view key, const std::vector<basi
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: vtk_write_sample OUT.vtu\n";
+  if (argc != 2 && argc != 3) {
+    std::cerr << "usage: vtk_write_sample OUT.vtu [compressed|appended|ascii]\n";
     return 2;
   }
   try {
     const auto mesh = basinmesh::test::sample_volume_mesh();
-    basinmesh::write_vtu(mesh, argv[1]);
+    const std::string encoding = argc == 3 ? argv[2] : "compressed";
+    basinmesh::write_vtu(mesh, argv[1],
+                         encoding == "ascii"      ? basinmesh::VtuEncoding::ascii
+                         : encoding == "appended" ? basinmesh::VtuEncoding::appended
+                                                  : basinmesh::VtuEncoding::compressed);
 
     JsonWriter json(0);
     json.begin_object();

@@ -15,6 +15,16 @@ enum class CellType : std::uint8_t { tetra = 10, hexahedron = 12, wedge = 13, py
 BASINMESH_API int node_count(CellType type);
 BASINMESH_API std::string_view to_string(CellType type);
 
+// Cells by type.
+struct BASINMESH_API CellCounts {
+  std::size_t tetrahedra = 0, hexahedra = 0, wedges = 0, pyramids = 0;
+
+  void add(CellType type);
+  [[nodiscard]] std::size_t total() const { return tetrahedra + hexahedra + wedges + pyramids; }
+  // "12 hexahedra, 3 wedges, 0 pyramids, 4 tetrahedra"; `wedge_word` names the wedges ("prisms" in Gmsh).
+  [[nodiscard]] std::string describe(std::string_view wedge_word = "wedges") const;
+};
+
 class BASINMESH_API VolumeMesh : public DataOf<VolumeMesh> {
  public:
   static constexpr std::string_view kTypeName = "basinmesh.VolumeMesh@1";
@@ -34,6 +44,7 @@ class BASINMESH_API VolumeMesh : public DataOf<VolumeMesh> {
 
   [[nodiscard]] std::size_t point_count() const { return points.size() / 3; }
   [[nodiscard]] std::size_t cell_count() const { return cell_types.size(); }
+  [[nodiscard]] CellCounts cell_counts() const;
   [[nodiscard]] Vec3 point(std::int64_t id) const {
     const auto o = static_cast<std::size_t>(id) * 3;
     return {points[o], points[o + 1], points[o + 2]};

@@ -1,0 +1,28 @@
+#pragma once
+// Text helpers shared by stages and the kernel.
+#include <iterator>
+#include <string>
+#include <string_view>
+
+namespace basinmesh {
+
+// The items of `range` with `separator` between them: join({"a", "b"}, ", ") is "a, b".
+// `text` turns an item into something appendable to a std::string (the item itself by default).
+template <class Range, class Text>
+[[nodiscard]] std::string join(const Range& range, std::string_view separator, Text&& text) {
+  std::string out;
+  bool first = true;
+  for (const auto& item : range) {
+    if (!first) out += separator;
+    first = false;
+    out += text(item);
+  }
+  return out;
+}
+
+template <class Range>
+[[nodiscard]] std::string join(const Range& range, std::string_view separator) {
+  return join(range, separator, [](const auto& item) -> decltype(auto) { return item; });
+}
+
+}  // namespace basinmesh
