@@ -83,7 +83,7 @@ struct Parser {
           diags.error("bad-reference", at(ref), "expected a producer 'stage.port', found " + kind_of(ref));
           return;
         }
-        const std::string text = ref.Scalar();
+        const std::string& text = ref.Scalar();
         const auto dot = text.find('.');
         if (dot == std::string::npos || dot == 0 || dot + 1 == text.size()) {
           diags.error("bad-reference", at(ref), "expected a producer 'stage.port', found '" + text + "'",

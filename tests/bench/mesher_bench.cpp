@@ -13,6 +13,7 @@
 #include "layer_divisions.hpp"
 #include "matched_nodes.hpp"
 #include "synthetic_basin.hpp"
+#include "temp_dir.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -57,7 +58,7 @@ void mesh(benchmark::State& state, bool shared, std::int64_t cells_per_layer = 1
     const auto mesh = unfilled.facets.empty()
                           ? unfilled.mesh
                           : std::make_shared<const VolumeMesh>(filling::fill_cavities(unfilled, {}, filled));
-    hexahedra = assembled.hexahedra;
+    hexahedra = assembled.cells.hexahedra;
     total = mesh->cell_count();
     benchmark::DoNotOptimize(total);
   }
@@ -95,9 +96,8 @@ void BM_FillTetgenStage(benchmark::State& state) {
 // The same parts' .poly files, kept from one fill (BASINMESH_KEEP_FILL), each run by tetgen alone.
 void BM_FillRawTetgen(benchmark::State& state) {
   namespace fs = std::filesystem;
-  const fs::path scratch = fs::temp_directory_path() / ("basinmesh-bench-fill-" + std::to_string(state.range(0)));
-  fs::remove_all(scratch);
-  fs::create_directories(scratch);
+  const test::TempDir scratch_dir("bench-fill-" + std::to_string(state.range(0)));
+  const fs::path& scratch = scratch_dir.path();
   const fs::path previous = fs::temp_directory_path();
   ::setenv("TMPDIR", scratch.c_str(), 1);
   ::setenv("BASINMESH_KEEP_FILL", "1", 1);
@@ -122,7 +122,6 @@ void BM_FillRawTetgen(benchmark::State& state) {
       if (std::system(command.c_str()) != 0) state.SkipWithError("tetgen failed");
     }
   state.counters["parts"] = static_cast<double>(parts.size());
-  fs::remove_all(scratch);
 }
 
 void BM_Mesh(benchmark::State& state) { mesh(state, true); }

@@ -92,8 +92,9 @@ void measure_mesh(const VolumeMesh& mesh, QualityReport& report, CellQuality& pe
   report.scalars["volume"] = volume;
   // Counts under fixed bounds: two variants with the same minimum still differ in how many poor cells they have.
   for (const auto& [name, bound] : {std::pair{"0.2", 0.2}, {"0.3", 0.3}, {"0.5", 0.5}})
-    report.scalars[std::string("cells_with_scaled_jacobian_below_") + name] = static_cast<double>(std::count_if(
-        per_cell.scaled_jacobian.begin(), per_cell.scaled_jacobian.end(), [&](double v) { return v < bound; }));
+    report.scalars[std::string("cells_with_scaled_jacobian_below_") + name] =
+        static_cast<double>(std::count_if(per_cell.scaled_jacobian.begin(), per_cell.scaled_jacobian.end(),
+                                          [below = bound](double v) { return v < below; }));
   for (const auto& [type, values] : by_type) {
     const std::string name(to_string(type));
     report.scalars["cells." + name] = static_cast<double>(values.size());

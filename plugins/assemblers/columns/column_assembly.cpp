@@ -274,10 +274,9 @@ UnfilledMesh assemble_columns(const GridStack& grids, const AssemblySettings& se
   const ConformityReport conformity = emit_cells(cells, pillars, surface.split_faces, mesh);
   if (banded) add_band_pyramids(surface, sublayers ? &*sublayers : nullptr, mesh);
   remove_unused_points(mesh, surface.facets);
-  report.hexahedra = plain + conformity.hexahedra;
-  report.wedges = conformity.wedges;
-  report.pyramids = conformity.pyramids + surface.pyramids.size();
-  report.tetrahedra = conformity.tetrahedra;
+  report.cells = conformity.cells;
+  report.cells.hexahedra += plain;
+  report.cells.pyramids += surface.pyramids.size();
   report.split_cells = conformity.split_cells;
   report.fault_faces = conformity.fault_faces + surface.fault_triangles;
   report.lip_crossings = faults.crossings;

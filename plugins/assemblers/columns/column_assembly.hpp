@@ -18,7 +18,7 @@ struct AssemblySettings {
 };
 
 struct AssemblyReport {
-  std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
+  CellCounts cells;
   std::size_t split_cells = 0;    // column cells cut into pyramids and tets to meet the other side of a fault
   std::size_t cavity_facets = 0;  // around the fault bands, left to a filler (fillers.tetgen)
   std::size_t lip_crossings = 0;  // where a lip crosses one of the fault's other side in the bands

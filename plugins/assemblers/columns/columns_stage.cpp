@@ -55,9 +55,8 @@ class ColumnAssembler final : public Stage {
     auto mesh = assemble_columns(*ctx.in<GridStack>("grids"), settings, report);
     const double cells = static_cast<double>(mesh.mesh->cell_count());
     ctx.info(
-        std::to_string(report.hexahedra) + " hexahedra, " + std::to_string(report.wedges) + " wedges, " +
-        std::to_string(report.pyramids) + " pyramids, " + std::to_string(report.tetrahedra) + " tetrahedra (" +
-        std::to_string(100.0 * static_cast<double>(report.hexahedra) / std::max(cells, 1.0)) +
+        report.cells.describe() + " (" +
+        std::to_string(100.0 * static_cast<double>(report.cells.hexahedra) / std::max(cells, 1.0)) +
         " % of them hexahedra; " + std::to_string(report.split_cells) +
         " column cells cut to meet the other side of a fault" +
         (report.cavity_facets > 0

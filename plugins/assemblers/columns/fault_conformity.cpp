@@ -31,20 +31,7 @@ class Emitter {
     arrays_[0]->push_back(from.layer);
     arrays_[1]->push_back(from.block);
     arrays_[2]->push_back(from.k);
-    switch (type) {
-      case CellType::hexahedron:
-        ++report.hexahedra;
-        break;
-      case CellType::wedge:
-        ++report.wedges;
-        break;
-      case CellType::pyramid:
-        ++report.pyramids;
-        break;
-      case CellType::tetra:
-        ++report.tetrahedra;
-        break;
-    }
+    report.cells.add(type);
   }
   void face(std::initializer_list<std::int64_t> nodes, std::int32_t tag) { add_face(mesh_, nodes, tag); }
   // A cell through ids (VTK order) or through their mirror image, whichever has a positive
@@ -366,7 +353,7 @@ class ConformingCells {
     const auto& d = c.down;
     if (m == 4) {
       emit_hexahedron(c, mesh_);
-      ++out_.report.hexahedra;
+      out_.report.cells.add(CellType::hexahedron);
     } else {
       out_.cell(CellType::wedge, {d[0], d[2], d[1], u[0], u[2], u[1]}, c);
       out_.face({d[0], d[1], d[2]}, c.bottom_tag);

@@ -32,7 +32,7 @@ struct ColumnCell {
 };
 
 struct ConformityReport {
-  std::size_t hexahedra = 0, wedges = 0, pyramids = 0, tetrahedra = 0;
+  CellCounts cells;
   std::size_t split_cells = 0;
   std::size_t fault_faces = 0;
 };

@@ -24,7 +24,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <ranges>
 #include <stdexcept>
 #include <thread>
 
@@ -363,7 +362,11 @@ FillResult fill_with_tetgen(const VolumeMesh& mesh, const std::vector<CavityFace
   std::int64_t first_new = static_cast<std::int64_t>(mesh.point_count());
   std::int32_t first_region = 0;
   std::vector<std::uint8_t> written(facets.size(), 0);  // a facet two layers share comes back from both
-  for (const PartOutput& part : outputs | std::views::join) {
+  std::vector<const PartOutput*> in_order;              // the parts of every run of layers, one after another
+  for (const auto& run : outputs)
+    for (const PartOutput& part : run) in_order.push_back(&part);
+  for (const PartOutput* each : in_order) {
+    const PartOutput& part = *each;
     const std::size_t given = part.ids.size();
     result.new_points.insert(result.new_points.end(),
                              part.nodes.points.begin() + static_cast<std::ptrdiff_t>(3 * given),

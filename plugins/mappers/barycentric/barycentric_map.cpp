@@ -194,8 +194,11 @@ void align_pillars(GridStack& out, const std::vector<std::unique_ptr<TriangleLoc
     MapReport& counts = slid[at];
     std::vector<Vec3> points;
     for (const auto& [h, k] : list) points.push_back(copy_xyz(out.horizons[h], n, steps[h][k].copy));
-    const auto [centre, direction] = fit_line(points);
-    for (const auto& [h, k] : list) {
+    const auto line = fit_line(points);  // (centre, direction); named: lambdas below use them
+    const Vec3& centre = line.first;
+    const Vec3& direction = line.second;
+    for (const auto& entry : list) {
+      const std::size_t h = entry.first, k = entry.second;
       HorizonGrid& g = out.horizons[h];
       if (g.flags[n] & kBorder) continue;
       const std::int16_t f = fault_at(out, g, n);

@@ -55,13 +55,7 @@ class HorizonMatcher {
  public:
   HorizonMatcher(const GridStack& grids, HorizonGrid& grid, const MatchSettings& settings, MatchReport& report,
                  std::size_t horizon, std::string where, std::optional<Refinement>* wish = nullptr)
-      : grids_(grids),
-        g_(grid),
-        settings_(settings),
-        report_(report),
-        horizon_(horizon),
-        where_(std::move(where)),
-        wish_(wish) {
+      : grids_(grids), g_(grid), report_(report), horizon_(horizon), where_(std::move(where)), wish_(wish) {
     const double rad = settings.max_angle * std::numbers::pi / 180.0;
     cos_max_ = std::cos(rad);
   }
@@ -384,7 +378,6 @@ class HorizonMatcher {
 
   const GridStack& grids_;
   HorizonGrid& g_;
-  const MatchSettings& settings_;
   MatchReport& report_;
   std::size_t horizon_;
   std::string where_;
