@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Every test on a fresh machine: set up, build with warnings as errors, run
 # ctest; then the same suite again built with AddressSanitizer and
-# UndefinedBehaviorSanitizer, and a short libFuzzer run of every text reader.
-# `--quick` skips the sanitizer and fuzz passes.
+# UndefinedBehaviorSanitizer, and a short libFuzzer run of every text reader; clang-tidy
+# between the two. `--quick` skips clang-tidy, the sanitizer and the fuzz passes.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 quick=0
@@ -25,6 +25,8 @@ run_ctest() {  # run_ctest DIR ARGS...: ctest in DIR, then the count of tests it
 run_ctest "$root/build" -j2 --output-on-failure --timeout 600
 
 if [ $quick -eq 0 ]; then
+  echo "== clang-tidy (.clang-tidy's checks)"
+  BUILD_DIR=$root/build "$root/scripts/tidy.sh"
   echo "== build and test under ASan+UBSan"
   BUILD_DIR=$root/build-asan BUILD_TYPE=Debug "$root/scripts/build.sh" -DBASINMESH_WERROR=ON -DBASINMESH_TESTS=ON \
     -DBASINMESH_SANITIZE=address,undefined -DBASINMESH_BENCHMARKS=OFF
