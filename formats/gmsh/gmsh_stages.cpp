@@ -7,24 +7,8 @@
 #include <string>
 
 namespace basinmesh {
-class MshReader final : public FileReader {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class MshWriter final : public FileWriter {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-StageDescriptor MshReader::describe() {
-  return descriptor(
+StageDescriptor msh_reader_descriptor() {
+  return FileReader::descriptor(
              "readers.msh", "A Gmsh MSH 4.1 (ASCII or binary) volume mesh",
              "Tetrahedra, hexahedra, prisms and pyramids become cells (node order turned into VTK's), triangles "
              "and quadrangles tagged faces named after their surface physical groups. Volume physical groups named "
@@ -35,7 +19,7 @@ StageDescriptor MshReader::describe() {
       .output<VolumeMesh>("mesh", "the mesh, cells and faces in element-tag order, points in node-tag order");
 }
 
-std::string MshReader::read(RunContext& ctx, const std::filesystem::path& path) {
+std::string msh_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   MshReadNotes notes;
   auto mesh = read_msh(path, &notes);
   for (const auto& m : notes.messages) ctx.warn(m);
@@ -50,21 +34,22 @@ std::string MshReader::read(RunContext& ctx, const std::filesystem::path& path) 
   return message;
 }
 
-StageDescriptor MshWriter::describe() {
-  return descriptor("writers.msh", "A volume mesh as Gmsh MSH 4.1 (ASCII or binary), for Gmsh and meshio",
-                    "One volume entity and physical group per value of the cell array `layer` (named layer_<value>; "
-                    "one group `volume` without it), the tagged faces as triangles and quadrangles in one surface "
-                    "entity and physical group per face tag name. Node order is Gmsh's (prisms reordered). Other point "
-                    "and cell arrays go to $NodeData and $ElementData. ASCII numbers are written in their shortest "
-                    "exact form; binary MSH (`binary: true`) holds them as "
-                    "little-endian 8-byte doubles and integers, with $PhysicalNames and the section markers as text.",
-                    "the .msh file", {"Gmsh MSH 4.1", {".msh"}, nullptr})
+StageDescriptor msh_writer_descriptor() {
+  return FileWriter::descriptor(
+             "writers.msh", "A volume mesh as Gmsh MSH 4.1 (ASCII or binary), for Gmsh and meshio",
+             "One volume entity and physical group per value of the cell array `layer` (named layer_<value>; "
+             "one group `volume` without it), the tagged faces as triangles and quadrangles in one surface "
+             "entity and physical group per face tag name. Node order is Gmsh's (prisms reordered). Other point "
+             "and cell arrays go to $NodeData and $ElementData. ASCII numbers are written in their shortest "
+             "exact form; binary MSH (`binary: true`) holds them as "
+             "little-endian 8-byte doubles and integers, with $PhysicalNames and the section markers as text.",
+             "the .msh file", {"Gmsh MSH 4.1", {".msh"}, nullptr})
       .input<VolumeMesh>("mesh", "the volume mesh to write")
       .param<bool>("data", true, "write point and cell arrays as $NodeData / $ElementData")
       .param<bool>("binary", false, "write binary MSH 4.1 instead of ASCII");
 }
 
-std::string MshWriter::write(RunContext& ctx, const std::filesystem::path& path) {
+std::string msh_writer_write(RunContext& ctx, const std::filesystem::path& path) {
   auto mesh = ctx.in<VolumeMesh>("mesh");
   MshWriteOptions options;
   options.data = ctx.params().boolean("data");
@@ -76,6 +61,9 @@ std::string MshWriter::write(RunContext& ctx, const std::filesystem::path& path)
          std::to_string(summary.surface_entities) + " surface entities, " + std::to_string(summary.physical_groups) +
          " physical groups, " + std::to_string(summary.bytes) + " bytes" + (options.binary ? ", binary" : "");
 }
+
+using MshReader = ReaderOf<msh_reader_descriptor, msh_reader_read>;
+using MshWriter = WriterOf<msh_writer_descriptor, msh_writer_write>;
 
 }  // namespace basinmesh
 

@@ -13,22 +13,6 @@
 
 namespace basinmesh {
 
-class GocadReader final : public FileReader {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class TSurfWriter final : public FileWriter {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
 class ModelBuilder final : public Stage {
  public:
   static StageDescriptor describe();
@@ -36,8 +20,8 @@ class ModelBuilder final : public Stage {
   void run(RunContext& ctx) override;
 };
 
-StageDescriptor GocadReader::describe() {
-  return descriptor(
+StageDescriptor gocad_reader_descriptor() {
+  return FileReader::descriptor(
              "readers.gocad", "A GOCAD TSurf (.ts) or Model3d (.ml) file as a basin model, z up",
              "Reads one or several TSurf objects, or a Model3d with its embedded TSurfs. ZPOSITIVE Depth is "
              "negated so that z is elevation (crs.z_was_depth records it); units and CRS are kept as found. "
@@ -62,7 +46,7 @@ StageDescriptor GocadReader::describe() {
       .choices({"error", "keep"});
 }
 
-std::string GocadReader::read(RunContext& ctx, const std::filesystem::path& path) {
+std::string gocad_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   gocad::GocadReadReport report;
   const double contact_tolerance = ctx.params().real("contact_tolerance");
   auto model = gocad::read_gocad(path, &report, contact_tolerance);
@@ -74,20 +58,21 @@ std::string GocadReader::read(RunContext& ctx, const std::filesystem::path& path
   return summary;
 }
 
-StageDescriptor TSurfWriter::describe() {
-  return descriptor("writers.tsurf", "Surfaces of a basin model as GOCAD TSurf 1 objects in one .ts file",
-                    "One TSurf object per surface (horizons top to bottom, faults, boundaries), or the one named by "
-                    "'surface'. HEADER name and basinmesh_role/basinmesh_model keys (GOCAD keeps unknown header keys), "
-                    "the CRS block with ZPOSITIVE as the source had it (depth written as depth again), "
-                    "GEOLOGICAL_TYPE, PROPERTIES/ESIZES and PVRTX when the surface has vertex arrays, one TFACE per "
-                    "part, VRTX/TRGL, END. Numbers in shortest round-trip form: readers.gocad reads the file back "
-                    "with the same vertices bit for bit, triangles, arrays, names, roles and order.",
-                    "the .ts file", {"GOCAD TSurf", {".ts"}, nullptr})
+StageDescriptor t_surf_writer_descriptor() {
+  return FileWriter::descriptor(
+             "writers.tsurf", "Surfaces of a basin model as GOCAD TSurf 1 objects in one .ts file",
+             "One TSurf object per surface (horizons top to bottom, faults, boundaries), or the one named by "
+             "'surface'. HEADER name and basinmesh_role/basinmesh_model keys (GOCAD keeps unknown header keys), "
+             "the CRS block with ZPOSITIVE as the source had it (depth written as depth again), "
+             "GEOLOGICAL_TYPE, PROPERTIES/ESIZES and PVRTX when the surface has vertex arrays, one TFACE per "
+             "part, VRTX/TRGL, END. Numbers in shortest round-trip form: readers.gocad reads the file back "
+             "with the same vertices bit for bit, triangles, arrays, names, roles and order.",
+             "the .ts file", {"GOCAD TSurf", {".ts"}, nullptr})
       .input<BasinModel>("model", "the basin model to write")
       .param<std::string>("surface", "", "the name of the one surface to write; empty: every surface");
 }
 
-std::string TSurfWriter::write(RunContext& ctx, const std::filesystem::path& path) {
+std::string t_surf_writer_write(RunContext& ctx, const std::filesystem::path& path) {
   auto model = ctx.in<BasinModel>("model");
   const auto& surface = ctx.params().string("surface");
   gocad::write_tsurf(*model, path, surface);
@@ -151,6 +136,9 @@ void ModelBuilder::run(RunContext& ctx) {
   ctx.progress(1.0);
   ctx.out("model", std::move(model));
 }
+
+using GocadReader = ReaderOf<gocad_reader_descriptor, gocad_reader_read>;
+using TSurfWriter = WriterOf<t_surf_writer_descriptor, t_surf_writer_write>;
 
 }  // namespace basinmesh
 

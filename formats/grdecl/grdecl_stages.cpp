@@ -14,24 +14,8 @@
 
 namespace basinmesh {
 
-class GrdeclReader final : public FileReader {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class GrdeclWriter final : public FileWriter {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-StageDescriptor GrdeclReader::describe() {
-  return descriptor(
+StageDescriptor grdecl_reader_descriptor() {
+  return FileReader::descriptor(
              "readers.grdecl", "An Eclipse GRDECL corner-point grid, as a volume mesh and a basin model",
              "SPECGRID/DIMENS, COORD, ZCORN, ACTNUM, FAULTS, MAPAXES, MAPUNITS, GRIDUNIT, GDORIENT, INCLUDE "
              "(relative to the including file), '--' comments, n*v repeats; other keywords are skipped (listed), "
@@ -48,7 +32,7 @@ StageDescriptor GrdeclReader::describe() {
                    "transform x, y with MAPAXES to map coordinates (otherwise kept as found, MAPAXES in the CRS)");
 }
 
-std::string GrdeclReader::read(RunContext& ctx, const std::filesystem::path& path) {
+std::string grdecl_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   grdecl::MeshOptions options;
   options.apply_mapaxes = ctx.params().boolean("apply_mapaxes");
   const auto deck = grdecl::read_grdecl(path);
@@ -106,8 +90,8 @@ std::string GrdeclReader::read(RunContext& ctx, const std::filesystem::path& pat
   return message;
 }
 
-StageDescriptor GrdeclWriter::describe() {
-  return descriptor(
+StageDescriptor grdecl_writer_descriptor() {
+  return FileWriter::descriptor(
              "writers.grdecl", "A corner-point compatible volume mesh as an Eclipse GRDECL grid",
              "SPECGRID, COORD, ZCORN, ACTNUM, and MAPUNITS, MAPAXES, GRIDUNIT from the CRS. The mesh needs cell "
              "arrays i, j, k and its nodes on straight pillars (the point array pillar, or hexahedra in VTK order "
@@ -117,12 +101,15 @@ StageDescriptor GrdeclWriter::describe() {
       .input<VolumeMesh>("mesh", "the corner-point compatible mesh to write");
 }
 
-std::string GrdeclWriter::write(RunContext& ctx, const std::filesystem::path& path) {
+std::string grdecl_writer_write(RunContext& ctx, const std::filesystem::path& path) {
   auto mesh = ctx.in<VolumeMesh>("mesh");
   const auto deck = grdecl::write_grdecl(*mesh, path);
   return "SPECGRID " + std::to_string(deck.dims[0]) + " x " + std::to_string(deck.dims[1]) + " x " +
          std::to_string(deck.dims[2]) + ", " + std::to_string(deck.active_count()) + " active cells";
 }
+
+using GrdeclReader = ReaderOf<grdecl_reader_descriptor, grdecl_reader_read>;
+using GrdeclWriter = WriterOf<grdecl_writer_descriptor, grdecl_writer_write>;
 
 }  // namespace basinmesh
 

@@ -10,38 +10,6 @@
 
 namespace basinmesh {
 
-class VtuReader final : public FileReader {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class VtpReader final : public FileReader {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class SurfaceReader final : public FileReader {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class SurfaceWriter final : public FileWriter {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
 namespace {
 std::string crs_text(const CoordinateSystem& crs) {
   return "CRS '" + crs.name + "', units " + crs.axis_units[0] + " " + crs.axis_units[1] + " " + crs.axis_units[2] +
@@ -49,8 +17,8 @@ std::string crs_text(const CoordinateSystem& crs) {
 }
 }  // namespace
 
-StageDescriptor VtuReader::describe() {
-  return descriptor(
+StageDescriptor vtu_reader_descriptor() {
+  return FileReader::descriptor(
              "readers.vtu", "A volume mesh from VTK: XML UnstructuredGrid (.vtu) or legacy .vtk",
              "Tetrahedra, hexahedra, wedges and pyramids with every numeric point and cell array (the writer's "
              "cell_type copy left out), the CRS and face_tag_names from field data, and the tagged faces from the "
@@ -62,7 +30,7 @@ StageDescriptor VtuReader::describe() {
       .param<bool>("skip_other_cells", false, "drop cells that are not tetra, hexahedron, wedge or pyramid");
 }
 
-std::string VtuReader::read(RunContext& ctx, const std::filesystem::path& path) {
+std::string vtu_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   VtuReadOptions options;
   options.faces = ctx.params().boolean("faces");
   options.skip_other_cells = ctx.params().boolean("skip_other_cells");
@@ -76,8 +44,8 @@ std::string VtuReader::read(RunContext& ctx, const std::filesystem::path& path) 
   return summary;
 }
 
-StageDescriptor VtpReader::describe() {
-  return descriptor(
+StageDescriptor vtp_reader_descriptor() {
+  return FileReader::descriptor(
              "readers.vtp", "A basin model from VTK PolyData (.vtp or legacy .vtk)",
              "Reads back what writers.vtp writes: triangles split into surfaces by the `surface` cell array "
              "(names from the field data surface_names), roles from `role`, parts from `part`, border tags from "
@@ -87,7 +55,7 @@ StageDescriptor VtpReader::describe() {
       .output<BasinModel>("model", "the model: horizons, faults and boundaries in file order");
 }
 
-std::string VtpReader::read(RunContext& ctx, const std::filesystem::path& path) {
+std::string vtp_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   VtkReadNotes notes;
   auto model = read_vtp(path, &notes);
   for (const auto& m : notes.messages) ctx.warn(m);
@@ -101,8 +69,8 @@ std::string VtpReader::read(RunContext& ctx, const std::filesystem::path& path) 
   return summary;
 }
 
-StageDescriptor SurfaceReader::describe() {
-  return descriptor(
+StageDescriptor surface_reader_descriptor() {
+  return FileReader::descriptor(
              "readers.surface", "A triangle surface (OBJ, OFF, PLY, STL) as a one-horizon model",
              "Read through OpenMesh's IO; for OBJ, ASCII OFF and ASCII PLY the coordinates are then taken exactly "
              "from the text (OpenMesh parses them as 32-bit floats). STL and binary files keep single precision. "
@@ -112,7 +80,7 @@ StageDescriptor SurfaceReader::describe() {
       .output<BasinModel>("model", "a model with one horizon named after the file");
 }
 
-std::string SurfaceReader::read(RunContext& ctx, const std::filesystem::path& path) {
+std::string surface_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   SurfaceReadNotes notes;
   auto model = read_surface(path, &notes);
   for (const auto& m : notes.messages) ctx.warn(m);
@@ -124,8 +92,8 @@ std::string SurfaceReader::read(RunContext& ctx, const std::filesystem::path& pa
   return summary;
 }
 
-StageDescriptor SurfaceWriter::describe() {
-  return descriptor(
+StageDescriptor surface_writer_descriptor() {
+  return FileWriter::descriptor(
              "writers.surface", "One surface of a model as OBJ, OFF, PLY or STL",
              "OBJ, OFF and ASCII PLY (double properties) with every coordinate in its shortest exact form; STL as "
              "binary float32, which rounds coordinates (the count is reported). The extension picks the format.",
@@ -135,7 +103,7 @@ StageDescriptor SurfaceWriter::describe() {
       .param<std::string>("surface", "", "the surface's name; empty when the model has only one");
 }
 
-std::string SurfaceWriter::write(RunContext& ctx, const std::filesystem::path& path) {
+std::string surface_writer_write(RunContext& ctx, const std::filesystem::path& path) {
   auto model = ctx.in<BasinModel>("model");
   const auto summary = write_surface(*model, path, ctx.params().string("surface"));
   if (summary.rounded > 0)
@@ -143,6 +111,11 @@ std::string SurfaceWriter::write(RunContext& ctx, const std::filesystem::path& p
              " vertices were rounded");
   return std::to_string(summary.vertices) + " vertices, " + std::to_string(summary.triangles) + " triangles";
 }
+
+using VtuReader = ReaderOf<vtu_reader_descriptor, vtu_reader_read>;
+using VtpReader = ReaderOf<vtp_reader_descriptor, vtp_reader_read>;
+using SurfaceReader = ReaderOf<surface_reader_descriptor, surface_reader_read>;
+using SurfaceWriter = WriterOf<surface_writer_descriptor, surface_writer_write>;
 
 }  // namespace basinmesh
 

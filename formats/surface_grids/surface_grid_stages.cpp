@@ -73,130 +73,110 @@ std::string output_polylines(RunContext& ctx, PolylineSet set, const std::string
 
 }  // namespace
 
-class IrapBinaryReader final : public FileReader {
- public:
-  static StageDescriptor describe() {
-    return grid_reader(
-               "readers.irap_binary", "An IRAP/RMS binary horizon grid (.gri) as a triangulated horizon",
-               "Big-endian Fortran records: header (-996, NX, NY, origin, increments, rotation in degrees "
-               "anticlockwise from +x about the origin), then NX*NY f32 values, i fastest. Undefined nodes (1e30, "
-               "or 9999900.0) are skipped: a vertex per defined node, two triangles per cell with four defined "
-               "nodes (diagonal (i,j)-(i+1,j+1)), one with three; z up. Errors name the byte offset.",
-               "the .gri file", {"IRAP/RMS binary grid", {".gri", ".irapbin"}, identify_irap_binary})
-        .output<BasinModel>("model", "one horizon named after the file");
-  }
+StageDescriptor irap_binary_reader_descriptor() {
+  return grid_reader(
+             "readers.irap_binary", "An IRAP/RMS binary horizon grid (.gri) as a triangulated horizon",
+             "Big-endian Fortran records: header (-996, NX, NY, origin, increments, rotation in degrees "
+             "anticlockwise from +x about the origin), then NX*NY f32 values, i fastest. Undefined nodes (1e30, "
+             "or 9999900.0) are skipped: a vertex per defined node, two triangles per cell with four defined "
+             "nodes (diagonal (i,j)-(i+1,j+1)), one with three; z up. Errors name the byte offset.",
+             "the .gri file", {"IRAP/RMS binary grid", {".gri", ".irapbin"}, identify_irap_binary})
+      .output<BasinModel>("model", "one horizon named after the file");
+}
 
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override {
-    return output_grid(ctx, read_irap_binary(path), "IRAP binary");
-  }
-};
+std::string irap_binary_reader_read(RunContext& ctx, const std::filesystem::path& path) {
+  return output_grid(ctx, read_irap_binary(path), "IRAP binary");
+}
 
-class IrapAsciiReader final : public FileReader {
- public:
-  static StageDescriptor describe() {
-    return grid_reader(
-               "readers.irap_ascii", "An IRAP classic ASCII horizon grid (.fgr, .irap) as a horizon",
-               "'-996 NY XINC YINC / XORI XMAX YORI YMAX / NX ROT XROT YROT / 7 integers', then NX*NY values, i "
-               "fastest; 9999900.0 marks undefined nodes. Triangulated as readers.irap_binary does.",
-               "the IRAP ASCII file", {"IRAP classic ASCII grid", {".fgr", ".irap", ".irapasc"}, identify_irap_ascii})
-        .output<BasinModel>("model", "one horizon named after the file");
-  }
+StageDescriptor irap_ascii_reader_descriptor() {
+  return grid_reader("readers.irap_ascii", "An IRAP classic ASCII horizon grid (.fgr, .irap) as a horizon",
+                     "'-996 NY XINC YINC / XORI XMAX YORI YMAX / NX ROT XROT YROT / 7 integers', then NX*NY values, i "
+                     "fastest; 9999900.0 marks undefined nodes. Triangulated as readers.irap_binary does.",
+                     "the IRAP ASCII file",
+                     {"IRAP classic ASCII grid", {".fgr", ".irap", ".irapasc"}, identify_irap_ascii})
+      .output<BasinModel>("model", "one horizon named after the file");
+}
 
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override {
-    return output_grid(ctx, read_irap_ascii(path), "IRAP classic ASCII");
-  }
-};
+std::string irap_ascii_reader_read(RunContext& ctx, const std::filesystem::path& path) {
+  return output_grid(ctx, read_irap_ascii(path), "IRAP classic ASCII");
+}
 
-class ZmapReader final : public FileReader {
- public:
-  static StageDescriptor describe() {
-    return grid_reader(
-               "readers.zmap", "A ZMAP+ horizon grid (.zmap, .dat) as a triangulated horizon",
-               "'!' comments, the '@name HEADER, GRID, n' header (null value, nrow, ncol, xmin, xmax, ymin, ymax), "
-               "then values column by column, each from ymax down to ymin; no rotation. Null nodes are skipped and "
-               "the rest triangulated as readers.irap_binary does. ZMAP+ free-point files are readers.zmap_polygons.",
-               "the ZMAP+ grid file", {"ZMAP+ grid", {".zmap", ".dat"}, identify_zmap_grid})
-        .output<BasinModel>("model", "one horizon named after the header");
-  }
+StageDescriptor zmap_reader_descriptor() {
+  return grid_reader(
+             "readers.zmap", "A ZMAP+ horizon grid (.zmap, .dat) as a triangulated horizon",
+             "'!' comments, the '@name HEADER, GRID, n' header (null value, nrow, ncol, xmin, xmax, ymin, ymax), "
+             "then values column by column, each from ymax down to ymin; no rotation. Null nodes are skipped and "
+             "the rest triangulated as readers.irap_binary does. ZMAP+ free-point files are readers.zmap_polygons.",
+             "the ZMAP+ grid file", {"ZMAP+ grid", {".zmap", ".dat"}, identify_zmap_grid})
+      .output<BasinModel>("model", "one horizon named after the header");
+}
 
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override {
-    return output_grid(ctx, read_zmap(path), "ZMAP+");
-  }
-};
+std::string zmap_reader_read(RunContext& ctx, const std::filesystem::path& path) {
+  return output_grid(ctx, read_zmap(path), "ZMAP+");
+}
 
-class ZmapPolygonsReader final : public FileReader {
- public:
-  static StageDescriptor describe() {
-    return grid_reader(
-               "readers.zmap_polygons", "ZMAP+ free points (X, Y, Z, SEG I.D.) as fault polygons",
-               "The '@name, DATA, ...' header with one line per field, then one row per point; a polyline per run "
-               "of equal SEG I.D., a break at a null X or Y. Points kept as stored (a polygon that repeats its "
-               "first point keeps it).",
-               "the ZMAP+ free-point file", {"ZMAP+ free-point polygons", {".zmap", ".dat"}, identify_zmap_polygons})
-        .output<PolylineSet>("polylines", "the polygons, in file order");
-  }
+StageDescriptor zmap_polygons_reader_descriptor() {
+  return grid_reader(
+             "readers.zmap_polygons", "ZMAP+ free points (X, Y, Z, SEG I.D.) as fault polygons",
+             "The '@name, DATA, ...' header with one line per field, then one row per point; a polyline per run "
+             "of equal SEG I.D., a break at a null X or Y. Points kept as stored (a polygon that repeats its "
+             "first point keeps it).",
+             "the ZMAP+ free-point file", {"ZMAP+ free-point polygons", {".zmap", ".dat"}, identify_zmap_polygons})
+      .output<PolylineSet>("polylines", "the polygons, in file order");
+}
 
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override {
-    return output_polylines(ctx, read_zmap_polygons(path, z_sense(ctx)), "ZMAP+ free points");
-  }
-};
+std::string zmap_polygons_reader_read(RunContext& ctx, const std::filesystem::path& path) {
+  return output_polylines(ctx, read_zmap_polygons(path, z_sense(ctx)), "ZMAP+ free points");
+}
 
-class PolygonsXyzReader final : public FileReader {
- public:
-  static StageDescriptor describe() {
-    return grid_reader("readers.polygons_xyz", "RMS polygons (.xyz, .pol: x y z, 999 separators) as polylines",
-                       "'x y z' lines; a '999.0 999.0 999.0' line ends each polygon. Points kept as stored (a polygon "
-                       "that repeats its first point keeps it).",
-                       "the polygon file", {"RMS polygons (x y z)", {".xyz", ".pol"}, identify_polygons_xyz})
-        .output<PolylineSet>("polylines", "the polygons, in file order");
-  }
+StageDescriptor polygons_xyz_reader_descriptor() {
+  return grid_reader("readers.polygons_xyz", "RMS polygons (.xyz, .pol: x y z, 999 separators) as polylines",
+                     "'x y z' lines; a '999.0 999.0 999.0' line ends each polygon. Points kept as stored (a polygon "
+                     "that repeats its first point keeps it).",
+                     "the polygon file", {"RMS polygons (x y z)", {".xyz", ".pol"}, identify_polygons_xyz})
+      .output<PolylineSet>("polylines", "the polygons, in file order");
+}
 
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override {
-    return output_polylines(ctx, read_polygons_xyz(path, z_sense(ctx)), "RMS polygons");
-  }
-};
+std::string polygons_xyz_reader_read(RunContext& ctx, const std::filesystem::path& path) {
+  return output_polylines(ctx, read_polygons_xyz(path, z_sense(ctx)), "RMS polygons");
+}
 
-class PolygonsCsvReader final : public FileReader {
- public:
-  static StageDescriptor describe() {
-    return grid_reader(
-               "readers.polygons_csv", "RMS/xtgeo polygons CSV (X_UTME,Y_UTMN,Z_TVDSS,POLY_ID)",
-               "A header naming X_UTME, Y_UTMN, Z_TVDSS and POLY_ID (any order; other columns ignored), one row "
-               "per point; a polyline per run of equal POLY_ID. The column names become the CRS axis names.",
-               "the CSV file", {"RMS polygons CSV", {".csv"}, identify_polygons_csv})
-        .output<PolylineSet>("polylines", "the polygons, in file order");
-  }
+StageDescriptor polygons_csv_reader_descriptor() {
+  return grid_reader("readers.polygons_csv", "RMS/xtgeo polygons CSV (X_UTME,Y_UTMN,Z_TVDSS,POLY_ID)",
+                     "A header naming X_UTME, Y_UTMN, Z_TVDSS and POLY_ID (any order; other columns ignored), one row "
+                     "per point; a polyline per run of equal POLY_ID. The column names become the CRS axis names.",
+                     "the CSV file", {"RMS polygons CSV", {".csv"}, identify_polygons_csv})
+      .output<PolylineSet>("polylines", "the polygons, in file order");
+}
 
- protected:
-  std::string read(RunContext& ctx, const std::filesystem::path& path) override {
-    return output_polylines(ctx, read_polygons_csv(path, z_sense(ctx)), "RMS polygons CSV");
-  }
-};
+std::string polygons_csv_reader_read(RunContext& ctx, const std::filesystem::path& path) {
+  return output_polylines(ctx, read_polygons_csv(path, z_sense(ctx)), "RMS polygons CSV");
+}
 
-class PolygonsXyzWriter final : public FileWriter {
- public:
-  static StageDescriptor describe() {
-    return descriptor("writers.polygons_xyz", "Polylines as RMS polygons (x y z, 999 separators)",
-                      "'x y z' lines with 6 decimals, each polyline ended by '999.000000 999.000000 999.000000'; z "
-                      "written back as depth when the polylines were read from depth (crs.z_was_depth).",
-                      "the .xyz/.pol file", {"RMS polygons (x y z)", {".xyz", ".pol"}, nullptr})
-        .input<PolylineSet>("polylines", "the polylines to write");
-  }
+StageDescriptor polygons_xyz_writer_descriptor() {
+  return FileWriter::descriptor(
+             "writers.polygons_xyz", "Polylines as RMS polygons (x y z, 999 separators)",
+             "'x y z' lines with 6 decimals, each polyline ended by '999.000000 999.000000 999.000000'; z "
+             "written back as depth when the polylines were read from depth (crs.z_was_depth).",
+             "the .xyz/.pol file", {"RMS polygons (x y z)", {".xyz", ".pol"}, nullptr})
+      .input<PolylineSet>("polylines", "the polylines to write");
+}
 
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override {
-    auto set = ctx.in<PolylineSet>("polylines");
-    write_polygons_xyz(*set, path);
-    std::size_t points = 0;
-    for (const auto& l : set->lines) points += l.points.size();
-    return std::to_string(set->lines.size()) + " polylines, " + std::to_string(points) + " points";
-  }
-};
+std::string polygons_xyz_writer_write(RunContext& ctx, const std::filesystem::path& path) {
+  auto set = ctx.in<PolylineSet>("polylines");
+  write_polygons_xyz(*set, path);
+  std::size_t points = 0;
+  for (const auto& l : set->lines) points += l.points.size();
+  return std::to_string(set->lines.size()) + " polylines, " + std::to_string(points) + " points";
+}
+
+using IrapBinaryReader = ReaderOf<irap_binary_reader_descriptor, irap_binary_reader_read>;
+using IrapAsciiReader = ReaderOf<irap_ascii_reader_descriptor, irap_ascii_reader_read>;
+using ZmapReader = ReaderOf<zmap_reader_descriptor, zmap_reader_read>;
+using ZmapPolygonsReader = ReaderOf<zmap_polygons_reader_descriptor, zmap_polygons_reader_read>;
+using PolygonsXyzReader = ReaderOf<polygons_xyz_reader_descriptor, polygons_xyz_reader_read>;
+using PolygonsCsvReader = ReaderOf<polygons_csv_reader_descriptor, polygons_csv_reader_read>;
+using PolygonsXyzWriter = WriterOf<polygons_xyz_writer_descriptor, polygons_xyz_writer_write>;
 
 }  // namespace basinmesh
 

@@ -9,22 +9,6 @@
 
 namespace basinmesh {
 
-class VtpWriter final : public FileWriter {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
-class VtuWriter final : public FileWriter {
- public:
-  static StageDescriptor describe();
-
- protected:
-  std::string write(RunContext& ctx, const std::filesystem::path& path) override;
-};
-
 namespace {
 const EnumChoices<VtuEncoding>& encodings() {
   static const EnumChoices<VtuEncoding> choices{
@@ -33,18 +17,19 @@ const EnumChoices<VtuEncoding>& encodings() {
 }
 }  // namespace
 
-StageDescriptor VtpWriter::describe() {
-  return descriptor("writers.vtp", "Every surface of a basin model as VTK XML PolyData, for ParaView",
-                    "Horizons, faults and boundaries in one .vtp. Triangles carry the cell arrays surface (index into "
-                    "the field data surface_names), role (0 horizon, 1 fault, 2 boundary) and part; border edges are "
-                    "lines whose border_tag is the index into surface_names of the surface they lie on (-1: on none; "
-                    "-2 on triangles). Vertex properties become point arrays, NaN on surfaces without them. The CRS "
-                    "and the model name are field data.",
-                    "the .vtp file", {"VTK XML PolyData", {".vtp"}, nullptr})
+StageDescriptor vtp_writer_descriptor() {
+  return FileWriter::descriptor(
+             "writers.vtp", "Every surface of a basin model as VTK XML PolyData, for ParaView",
+             "Horizons, faults and boundaries in one .vtp. Triangles carry the cell arrays surface (index into "
+             "the field data surface_names), role (0 horizon, 1 fault, 2 boundary) and part; border edges are "
+             "lines whose border_tag is the index into surface_names of the surface they lie on (-1: on none; "
+             "-2 on triangles). Vertex properties become point arrays, NaN on surfaces without them. The CRS "
+             "and the model name are field data.",
+             "the .vtp file", {"VTK XML PolyData", {".vtp"}, nullptr})
       .input<BasinModel>("model", "the basin model to write");
 }
 
-std::string VtpWriter::write(RunContext& ctx, const std::filesystem::path& path) {
+std::string vtp_writer_write(RunContext& ctx, const std::filesystem::path& path) {
   auto model = ctx.in<BasinModel>("model");
   write_vtp(*model, path);
   std::size_t points = 0, triangles = 0;
@@ -58,22 +43,23 @@ std::string VtpWriter::write(RunContext& ctx, const std::filesystem::path& path)
          " boundaries), " + std::to_string(points) + " points, " + std::to_string(triangles) + " triangles";
 }
 
-StageDescriptor VtuWriter::describe() {
-  return descriptor("writers.vtu", "A volume mesh as VTK XML UnstructuredGrid, for ParaView",
-                    "Points, cells (VTK tetra 10, hexahedron 12, wedge 13, pyramid 14), every point and cell array "
-                    "and a cell_type cell array; the CRS and face_tag_names are field data (text as '\\0'-terminated "
-                    "UTF-8 bytes, which meshio can read). Tagged faces go to <stem>_faces.vtp beside it: polygons "
-                    "with a face_tag cell array and a mesh_point_id point array. Arrays are stored after the XML as "
-                    "raw binary, "
-                    "zlib-compressed by default (`encoding`; the .vtp the same way).",
-                    "the .vtu file", {"VTK XML UnstructuredGrid", {".vtu"}, nullptr})
+StageDescriptor vtu_writer_descriptor() {
+  return FileWriter::descriptor(
+             "writers.vtu", "A volume mesh as VTK XML UnstructuredGrid, for ParaView",
+             "Points, cells (VTK tetra 10, hexahedron 12, wedge 13, pyramid 14), every point and cell array "
+             "and a cell_type cell array; the CRS and face_tag_names are field data (text as '\\0'-terminated "
+             "UTF-8 bytes, which meshio can read). Tagged faces go to <stem>_faces.vtp beside it: polygons "
+             "with a face_tag cell array and a mesh_point_id point array. Arrays are stored after the XML as "
+             "raw binary, "
+             "zlib-compressed by default (`encoding`; the .vtp the same way).",
+             "the .vtu file", {"VTK XML UnstructuredGrid", {".vtu"}, nullptr})
       .input<VolumeMesh>("mesh", "the volume mesh to write")
       .choice_param("encoding", encodings(), VtuEncoding::compressed,
                     "compressed: raw binary appended, zlib-compressed; appended: raw binary appended, "
                     "uncompressed (fastest to write and read); ascii: text inside the XML");
 }
 
-std::string VtuWriter::write(RunContext& ctx, const std::filesystem::path& path) {
+std::string vtu_writer_write(RunContext& ctx, const std::filesystem::path& path) {
   auto mesh = ctx.in<VolumeMesh>("mesh");
   write_vtu(*mesh, path, ctx.params().choice("encoding", encodings()));
   std::string message = std::to_string(mesh->point_count()) + " points, " + std::to_string(mesh->cell_count()) +
@@ -82,6 +68,9 @@ std::string VtuWriter::write(RunContext& ctx, const std::filesystem::path& path)
     message += "; " + std::to_string(mesh->face_tag.size()) + " tagged faces to " + faces_path(path).string();
   return message;
 }
+
+using VtpWriter = WriterOf<vtp_writer_descriptor, vtp_writer_write>;
+using VtuWriter = WriterOf<vtu_writer_descriptor, vtu_writer_write>;
 
 }  // namespace basinmesh
 

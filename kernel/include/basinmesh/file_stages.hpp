@@ -40,12 +40,32 @@ class BASINMESH_API FileWriter : public FileStage {
                                     FormatSpec format);
   // Checks cancellation, write(), progress 1, "wrote PATH: <summary>".
   void run(RunContext& ctx) final;
+  // `text` as the whole of `path`, through a temporary.
+  static void write_text(const std::filesystem::path& path, std::string_view text);
 
  protected:
   // Writes `path` through AtomicFile (a failure leaves no partial file) and returns the summary.
   virtual std::string write(RunContext& ctx, const std::filesystem::path& path) = 0;
-  // `text` as the whole of `path`, through a temporary.
-  static void write_text(const std::filesystem::path& path, std::string_view text);
+};
+
+// A reader or writer made of two functions, its descriptor and its read or write (returning the
+// summary), for the stages that need nothing else: `using MshReader = ReaderOf<msh_descriptor, read_msh>;`.
+template <StageDescriptor (*Describe)(), std::string (*Read)(RunContext&, const std::filesystem::path&)>
+class ReaderOf final : public FileReader {
+ public:
+  static StageDescriptor describe() { return Describe(); }
+
+ protected:
+  std::string read(RunContext& ctx, const std::filesystem::path& path) override { return Read(ctx, path); }
+};
+
+template <StageDescriptor (*Describe)(), std::string (*Write)(RunContext&, const std::filesystem::path&)>
+class WriterOf final : public FileWriter {
+ public:
+  static StageDescriptor describe() { return Describe(); }
+
+ protected:
+  std::string write(RunContext& ctx, const std::filesystem::path& path) override { return Write(ctx, path); }
 };
 
 }  // namespace basinmesh
