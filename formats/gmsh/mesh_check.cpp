@@ -12,7 +12,7 @@ namespace {
 
 std::string str(std::size_t n) { return std::to_string(n); }
 
-void check_offsets(const std::vector<std::int64_t>& offsets, std::size_t count, std::size_t connectivity,
+void check_offsets(const std::vector<MeshIndex>& offsets, std::size_t count, std::size_t connectivity,
                    const std::string& what) {
   if (offsets.size() != count + 1)
     invalid(what + " offsets have " + str(offsets.size()) + " values for " + str(count) + " entries");
@@ -23,7 +23,7 @@ void check_offsets(const std::vector<std::int64_t>& offsets, std::size_t count, 
             " values");
 }
 
-void check_nodes(const std::vector<std::int64_t>& nodes, std::size_t points, const std::string& what) {
+void check_nodes(const std::vector<MeshIndex>& nodes, std::size_t points, const std::string& what) {
   for (std::size_t i = 0; i < nodes.size(); ++i)
     if (nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= points)
       invalid(what + " connectivity[" + str(i) + "] = " + std::to_string(nodes[i]) + " is not one of the " +

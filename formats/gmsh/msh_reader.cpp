@@ -28,8 +28,8 @@ struct ElementList {
   std::vector<std::int64_t> tag;
   std::vector<std::uint8_t> type;  // CellType for volumes, node count for faces
   std::vector<std::int32_t> physical;
-  std::vector<std::int64_t> offsets{0};
-  std::vector<std::int64_t> nodes;  // point indices, VTK order
+  std::vector<MeshIndex> offsets{0};
+  std::vector<MeshIndex> nodes;  // point indices, VTK order
   [[nodiscard]] std::size_t size() const { return tag.size(); }
   void reserve(std::size_t n) {
     tag.reserve(n);
@@ -452,6 +452,8 @@ class MshParser {
   // already in that order and the map already right.
   void store_nodes(const std::vector<std::int64_t>& tags, std::vector<double>& xyz) {
     have_nodes_ = true;
+    if (tags.size() > static_cast<std::size_t>(std::numeric_limits<MeshIndex>::max()))
+      s_.fail("expected at most 2^31 - 1 nodes, found " + std::to_string(tags.size()));
     if (std::is_sorted(tags.begin(), tags.end())) {
       points_ = std::move(xyz);
       return;
@@ -544,8 +546,8 @@ class MshParser {
     if (!list) return;
     list->tag.push_back(t);
     for (int i = 0; i < nodes; ++i)
-      list->nodes.push_back(node[static_cast<std::size_t>(cell ? msh::vtk_node(*cell, i) : i)]);
-    list->offsets.push_back(static_cast<std::int64_t>(list->nodes.size()));
+      list->nodes.push_back(static_cast<MeshIndex>(node[static_cast<std::size_t>(cell ? msh::vtk_node(*cell, i) : i)]));
+    list->offsets.push_back(static_cast<MeshIndex>(list->nodes.size()));
   }
 
   void element_line(TagMap& seen, int nodes, ElementList* list, std::optional<CellType> cell) {
@@ -707,7 +709,7 @@ class MshParser {
         mesh.cell_types.push_back(volumes_.type[c]);
         mesh.connectivity.insert(mesh.connectivity.end(), volumes_.nodes.begin() + volumes_.offsets[c],
                                  volumes_.nodes.begin() + volumes_.offsets[c + 1]);
-        mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+        mesh.offsets.push_back(static_cast<MeshIndex>(mesh.connectivity.size()));
       }
     }
     volume_groups(mesh, cells);
@@ -731,7 +733,7 @@ class MshParser {
     for (auto f : faces) {
       mesh.face_connectivity.insert(mesh.face_connectivity.end(), faces_.nodes.begin() + faces_.offsets[f],
                                     faces_.nodes.begin() + faces_.offsets[f + 1]);
-      mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+      mesh.face_offsets.push_back(static_cast<MeshIndex>(mesh.face_connectivity.size()));
       mesh.face_tag.push_back(faces_.physical[f] > 0 ? group_index[faces_.physical[f]] : -1);
     }
 

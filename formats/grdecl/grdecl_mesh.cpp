@@ -321,7 +321,7 @@ VolumeMesh build_volume_mesh(const Deck& deck, const MeshOptions& options, MeshR
           mesh.cell_types.push_back(static_cast<std::uint8_t>(e.type));
           mesh.connectivity.insert(mesh.connectivity.end(), e.nodes.begin(),
                                    e.nodes.begin() + static_cast<std::ptrdiff_t>(count));
-          mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+          mesh.offsets.push_back(static_cast<MeshIndex>(mesh.connectivity.size()));
           report.elements.add(e.type);
           ai.values.push_back(static_cast<double>(i));
           aj.values.push_back(static_cast<double>(j));
@@ -369,7 +369,7 @@ VolumeMesh build_volume_mesh(const Deck& deck, const MeshOptions& options, MeshR
             }
             if (polygon.size() < 3) continue;
             mesh.face_connectivity.insert(mesh.face_connectivity.end(), polygon.begin(), polygon.end());
-            mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+            mesh.face_offsets.push_back(static_cast<MeshIndex>(mesh.face_connectivity.size()));
             mesh.face_tag.push_back(static_cast<std::int32_t>(f));
             ++report.fault_faces;
           }

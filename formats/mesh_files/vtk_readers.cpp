@@ -29,6 +29,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -106,6 +107,8 @@ std::vector<double> points_of(vtkPointSet* data, const std::string& name, VtkRea
     note(notes, name + ": points are stored as " + std::string(points->GetData()->GetDataTypeAsString()) +
                     ", not Float64: read at that precision");
   const auto n = points->GetNumberOfPoints();
+  if (n > std::numeric_limits<MeshIndex>::max())
+    fail(name, std::to_string(n) + " points: a mesh holds at most 2^31 - 1");
   xyz.resize(static_cast<std::size_t>(n) * 3);
   for (vtkIdType i = 0; i < n; ++i) points->GetPoint(i, &xyz[static_cast<std::size_t>(i) * 3]);
   for (std::size_t i = 0; i < xyz.size(); ++i)
@@ -260,10 +263,10 @@ VolumeMesh volume_mesh_from(vtkUnstructuredGrid* grid, const std::string& name, 
       if (p < 0 || p >= points)
         fail(name, "cell " + std::to_string(c) + " names point " + std::to_string(p) + ", but there are " +
                        std::to_string(points) + " points");
-      mesh.connectivity.push_back(p);
+      mesh.connectivity.push_back(static_cast<MeshIndex>(p));
     }
     mesh.cell_types.push_back(static_cast<std::uint8_t>(*type));
-    mesh.offsets.push_back(static_cast<std::int64_t>(mesh.connectivity.size()));
+    mesh.offsets.push_back(static_cast<MeshIndex>(mesh.connectivity.size()));
     kept.push_back(c);
   }
   for (auto [vtk, n] : skipped)
@@ -321,7 +324,7 @@ VolumeMesh read_vtu(const std::filesystem::path& path, const VtuReadOptions& opt
         fail(faces_path.string(), "polygon " + std::to_string(f) + " names a point that is not one of the mesh's");
       mesh.face_connectivity.push_back(p);
     }
-    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+    mesh.face_offsets.push_back(static_cast<MeshIndex>(mesh.face_connectivity.size()));
     const auto tag = static_cast<std::int64_t>(tags->GetTuple1(f));
     if (tag < -1 || tag >= static_cast<std::int64_t>(mesh.face_tag_names.size()))
       fail(faces_path.string(), "polygon " + std::to_string(f) + " has the face tag " + std::to_string(tag) +

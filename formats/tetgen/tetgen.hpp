@@ -52,17 +52,17 @@ struct TetgenNodes {
 TetgenNodes parse_tetgen_nodes(std::string_view text, const std::filesystem::path& name);
 
 struct TetgenElements {
-  std::vector<std::int64_t> connectivity;  // 4 point indices per tetrahedron
-  std::vector<NamedArray> cell_data;       // attributes (the first is TetGen's region attribute)
+  std::vector<MeshIndex> connectivity;  // 4 point indices per tetrahedron
+  std::vector<NamedArray> cell_data;    // attributes (the first is TetGen's region attribute)
 };
 TetgenElements parse_tetgen_elements(std::string_view text, const std::filesystem::path& name,
                                      const TetgenNodes& nodes);
 
 struct TetgenFaces {
-  std::vector<std::int64_t> connectivity;  // 3 point indices per face
-  std::vector<std::int64_t> marker;        // per face: its boundary marker as written (0: none)
-  std::vector<std::int32_t> tag;           // index into names, -1 for marker 0 (or no marker)
-  std::vector<std::string> names;          // from `# basinmesh face tag` lines, else marker_<m>
+  std::vector<MeshIndex> connectivity;  // 3 point indices per face
+  std::vector<std::int64_t> marker;     // per face: its boundary marker as written (0: none)
+  std::vector<std::int32_t> tag;        // index into names, -1 for marker 0 (or no marker)
+  std::vector<std::string> names;       // from `# basinmesh face tag` lines, else marker_<m>
 };
 TetgenFaces parse_tetgen_faces(std::string_view text, const std::filesystem::path& name, const TetgenNodes& nodes);
 

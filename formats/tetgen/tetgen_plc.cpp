@@ -64,7 +64,7 @@ TetgenPlcSummary write_tetgen_plc(const VolumeMesh& surface, const std::filesyst
   out.text("# part 1: points\n");
   tetgen::write_node_list(out, surface.points, &ids, {});
   out.text("# part 2: facets\n").integer(static_cast<std::int64_t>(facets)).text(" 1\n");
-  const auto polygon = [&](const std::int64_t* n, std::size_t count, std::int32_t tag) {
+  const auto polygon = [&](const MeshIndex* n, std::size_t count, std::int32_t tag) {
     if (poly) out.text("1 0 ").integer(tag + 1).put('\n');  // one polygon, no hole, marker
     out.integer(static_cast<std::int64_t>(count));
     for (std::size_t k = 0; k < count; ++k) out.put(' ').integer(index[static_cast<std::size_t>(n[k])]);
@@ -76,7 +76,7 @@ TetgenPlcSummary write_tetgen_plc(const VolumeMesh& surface, const std::filesyst
     const auto count = static_cast<std::size_t>(surface.face_offsets[f + 1] - surface.face_offsets[f]);
     const std::int32_t tag = options.number_facets ? static_cast<std::int32_t>(f) : surface.face_tag[f];
     if (options.split_quads && count == 4) {
-      const std::int64_t first[] = {n[0], n[1], n[2]}, second[] = {n[0], n[2], n[3]};
+      const MeshIndex first[] = {n[0], n[1], n[2]}, second[] = {n[0], n[2], n[3]};
       polygon(first, 3, tag);
       polygon(second, 3, tag);
     } else {

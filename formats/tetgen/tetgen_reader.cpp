@@ -276,14 +276,14 @@ VolumeMesh read_tetgen(const std::filesystem::path& path, bool faces) {
   const auto tets = elements.connectivity.size() / 4;
   mesh.cell_types.assign(tets, static_cast<std::uint8_t>(CellType::tetra));
   mesh.offsets.resize(tets + 1);
-  for (std::size_t c = 0; c <= tets; ++c) mesh.offsets[c] = static_cast<std::int64_t>(4 * c);
+  for (std::size_t c = 0; c <= tets; ++c) mesh.offsets[c] = static_cast<MeshIndex>(4 * c);
   mesh.connectivity = std::move(elements.connectivity);
   mesh.point_data = std::move(nodes.point_data);
   mesh.cell_data = std::move(elements.cell_data);
   if (f) {
     mesh.face_connectivity = std::move(f->connectivity);
     mesh.face_offsets.resize(f->tag.size() + 1);
-    for (std::size_t i = 0; i <= f->tag.size(); ++i) mesh.face_offsets[i] = static_cast<std::int64_t>(3 * i);
+    for (std::size_t i = 0; i <= f->tag.size(); ++i) mesh.face_offsets[i] = static_cast<MeshIndex>(3 * i);
     mesh.face_tag = std::move(f->tag);
     mesh.face_tag_names = std::move(f->names);
   }

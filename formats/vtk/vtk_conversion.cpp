@@ -299,7 +299,7 @@ class PolyDataBuilder {
 
 bool has_faces(const VolumeMesh& mesh) { return mesh.face_offsets.size() > 1; }
 
-void check_offsets(const std::vector<std::int64_t>& offsets, std::size_t count, std::size_t connectivity,
+void check_offsets(const std::vector<MeshIndex>& offsets, std::size_t count, std::size_t connectivity,
                    const std::string& what) {
   if (offsets.size() != count + 1)
     invalid("VolumeMesh", what + " offsets have " + str(offsets.size()) + " values for " + str(count) + " entries");
@@ -310,7 +310,7 @@ void check_offsets(const std::vector<std::int64_t>& offsets, std::size_t count, 
                               str(connectivity) + " values");
 }
 
-void check_nodes(const std::vector<std::int64_t>& nodes, std::size_t point_count, const std::string& what) {
+void check_nodes(const std::vector<MeshIndex>& nodes, std::size_t point_count, const std::string& what) {
   for (std::size_t i = 0; i < nodes.size(); ++i)
     if (nodes[i] < 0 || static_cast<std::size_t>(nodes[i]) >= point_count)
       invalid("VolumeMesh", what + " connectivity[" + str(i) + "] = " + std::to_string(nodes[i]) +

@@ -5,6 +5,7 @@
 #include <basinmesh/data/unfolded_model.hpp>
 #include <basinmesh/data/volume_mesh.hpp>
 
+#include <limits>
 #include <stdexcept>
 
 namespace basinmesh {
@@ -89,9 +90,11 @@ void VolumeMesh::add_cell(CellType type, std::span<const std::int64_t> nodes) {
   if (static_cast<int>(nodes.size()) != node_count(type))
     throw std::invalid_argument("a " + std::string(to_string(type)) + " takes " + std::to_string(node_count(type)) +
                                 " nodes, got " + std::to_string(nodes.size()));
+  if (connectivity.size() + nodes.size() > static_cast<std::size_t>(std::numeric_limits<MeshIndex>::max()))
+    throw std::length_error("a VolumeMesh holds at most 2^31 - 1 connectivity entries");
   cell_types.push_back(static_cast<std::uint8_t>(type));
-  connectivity.insert(connectivity.end(), nodes.begin(), nodes.end());
-  offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+  for (const std::int64_t id : nodes) connectivity.push_back(static_cast<MeshIndex>(id));
+  offsets.push_back(static_cast<MeshIndex>(connectivity.size()));
 }
 
 const NamedArray* VolumeMesh::find_cell_data(std::string_view name) const {

@@ -68,7 +68,7 @@ void add_band_pyramids(const BandSurface& surface, const SubLayerPoints* sublaye
   }
   for (const auto& [q, tag] : surface.quad_faces) {
     mesh.face_connectivity.insert(mesh.face_connectivity.end(), q.begin(), q.end());
-    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+    mesh.face_offsets.push_back(static_cast<MeshIndex>(mesh.face_connectivity.size()));
     mesh.face_tag.push_back(tag);
   }
 }

@@ -14,8 +14,8 @@ namespace {
 
 void add_face(VolumeMesh& mesh, std::initializer_list<std::int64_t> nodes, std::int32_t tag) {
   if (tag < 0) return;
-  mesh.face_connectivity.insert(mesh.face_connectivity.end(), nodes);
-  mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+  for (const std::int64_t v : nodes) mesh.face_connectivity.push_back(static_cast<MeshIndex>(v));
+  mesh.face_offsets.push_back(static_cast<MeshIndex>(mesh.face_connectivity.size()));
   mesh.face_tag.push_back(tag);
 }
 

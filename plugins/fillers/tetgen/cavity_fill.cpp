@@ -124,7 +124,7 @@ std::size_t add_tetrahedra(const std::vector<CavityFacet>& facets, const FillSet
   auto& block = mesh.cell_data[1].values;
   auto add_face = [&](const std::int64_t* first, const std::int64_t* last, std::int32_t tag) {
     mesh.face_connectivity.insert(mesh.face_connectivity.end(), first, last);
-    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
+    mesh.face_offsets.push_back(static_cast<MeshIndex>(mesh.face_connectivity.size()));
     mesh.face_tag.push_back(tag);
   };
   // The cells that fill a layer's bands span the layer's cells: each takes the layer's first k (the least

@@ -204,7 +204,7 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<CavityFacet>& fac
   }
   auto add_facet = [&](std::size_t f, std::span<const std::int64_t> polygon) {
     for (const auto v : polygon) surface.face_connectivity.push_back(local.at(v));
-    surface.face_offsets.push_back(static_cast<std::int64_t>(surface.face_connectivity.size()));
+    surface.face_offsets.push_back(static_cast<MeshIndex>(surface.face_connectivity.size()));
     surface.face_tag.push_back(-1);
     out.facets.push_back(f);
   };

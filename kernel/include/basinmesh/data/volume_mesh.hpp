@@ -10,6 +10,11 @@
 
 namespace basinmesh {
 
+// Point ids and offsets into the connectivity: 32 bits, as VTK's 32-bit cell arrays, so that a mesh of
+// tens of millions of cells fits in memory (up to 2^31 - 1 points and connectivity entries; the
+// writers of VTK files widen nothing, the readers refuse larger files).
+using MeshIndex = std::int32_t;
+
 enum class CellType : std::uint8_t { tetra = 10, hexahedron = 12, wedge = 13, pyramid = 14 };
 
 BASINMESH_API int node_count(CellType type);
@@ -32,13 +37,13 @@ class BASINMESH_API VolumeMesh : public DataOf<VolumeMesh> {
   CoordinateSystem crs;
   std::vector<double> points;            // x y z per point
   std::vector<std::uint8_t> cell_types;  // CellType values
-  std::vector<std::int64_t> offsets{0};  // cell c's nodes: connectivity[offsets[c] .. offsets[c+1])
-  std::vector<std::int64_t> connectivity;
+  std::vector<MeshIndex> offsets{0};     // cell c's nodes: connectivity[offsets[c] .. offsets[c+1])
+  std::vector<MeshIndex> connectivity;
   std::vector<NamedArray> point_data;
   std::vector<NamedArray> cell_data;  // layer, block, quality, ...
   // Tagged boundary and interior faces (horizons, faults, box sides) as polygons.
-  std::vector<std::int64_t> face_offsets{0};
-  std::vector<std::int64_t> face_connectivity;
+  std::vector<MeshIndex> face_offsets{0};
+  std::vector<MeshIndex> face_connectivity;
   std::vector<std::int32_t> face_tag;  // index into face_tag_names
   std::vector<std::string> face_tag_names;
 
