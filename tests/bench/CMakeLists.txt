@@ -3,6 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(basinmesh_bench kernel_bench.cpp)
 target_link_libraries(basinmesh_bench PRIVATE basinmesh::kernel benchmark::benchmark_main basinmesh_warnings)
+target_include_directories(basinmesh_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp
 target_compile_definitions(basinmesh_bench PRIVATE BASINMESH_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/tests/plugins")
 add_dependencies(basinmesh_bench test_plugins)
 

@@ -15,7 +15,9 @@ std::filesystem::path ringmesh(const std::string& name) {
   return std::filesystem::path(GOCAD_BENCH_SHARED_DIR) / "data" / "ringmesh" / name;
 }
 
-void read_model(benchmark::State& state, const std::string& name) {
+// `parse` on the text of ringmesh model `name`, once an iteration, in bytes of text per second.
+template <class Parse>
+void parse_model_text(benchmark::State& state, const std::string& name, Parse parse) {
   const auto path = ringmesh(name);
   if (!std::filesystem::exists(path)) {
     state.SkipWithError("needs ../shared/data: absent");
@@ -23,24 +25,21 @@ void read_model(benchmark::State& state, const std::string& name) {
   }
   const auto text = basinmesh::read_file(path);
   for (auto _ : state) {
-    auto model = basinmesh::gocad::parse_gocad(text, path);
-    benchmark::DoNotOptimize(model);
+    auto parsed = parse(text, path);
+    benchmark::DoNotOptimize(parsed);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
 }
 
+void read_model(benchmark::State& state, const std::string& name) {
+  parse_model_text(state, name,
+                   [](const auto& text, const auto& path) { return basinmesh::gocad::parse_gocad(text, path); });
+}
+
 void parse_objects(benchmark::State& state, const std::string& name) {
-  const auto path = ringmesh(name);
-  if (!std::filesystem::exists(path)) {
-    state.SkipWithError("needs ../shared/data: absent");
-    return;
-  }
-  const auto text = basinmesh::read_file(path);
-  for (auto _ : state) {
-    auto file = basinmesh::gocad::parse_gocad_objects(text, path);
-    benchmark::DoNotOptimize(file);
-  }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
+  parse_model_text(state, name, [](const auto& text, const auto& path) {
+    return basinmesh::gocad::parse_gocad_objects(text, path);
+  });
 }
 
 }  // namespace

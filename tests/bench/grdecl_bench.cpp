@@ -17,46 +17,41 @@ std::filesystem::path reek() {
   return std::filesystem::path(BASINMESH_GRDECL_SHARED_DIR) / "data/xtgeo/reek_sim.grdecl";
 }
 
-void BM_GrdeclParseReek(benchmark::State& state) {
-  const auto kReek = reek();
-  if (!std::filesystem::exists(kReek)) {
+// `step(path, text)` on reek_sim.grdecl once an iteration, in bytes of GRDECL text per second;
+// skipped without the file.
+template <class Step>
+void on_reek(benchmark::State& state, Step step) {
+  const auto path = reek();
+  if (!std::filesystem::exists(path)) {
     state.SkipWithError("needs ../shared/data: absent");
     return;
   }
-  const auto text = basinmesh::read_file(kReek);
-  for (auto _ : state) benchmark::DoNotOptimize(basinmesh::grdecl::parse_grdecl(text, kReek));
+  const auto text = basinmesh::read_file(path);
+  for (auto _ : state) step(path, text);
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+}
+
+void BM_GrdeclParseReek(benchmark::State& state) {
+  on_reek(state, [](const auto& path, const auto& text) {
+    benchmark::DoNotOptimize(basinmesh::grdecl::parse_grdecl(text, path));
+  });
 }
 BENCHMARK(BM_GrdeclParseReek)->Unit(benchmark::kMillisecond);
 
 void BM_GrdeclReadReekMesh(benchmark::State& state) {
-  const auto kReek = reek();
-  if (!std::filesystem::exists(kReek)) {
-    state.SkipWithError("needs ../shared/data: absent");
-    return;
-  }
-  const auto bytes = std::filesystem::file_size(kReek);
-  for (auto _ : state) {
-    const auto deck = basinmesh::grdecl::read_grdecl(kReek);
+  on_reek(state, [](const auto& path, const auto&) {
+    const auto deck = basinmesh::grdecl::read_grdecl(path);
     benchmark::DoNotOptimize(basinmesh::grdecl::build_volume_mesh(deck));
-  }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+  });
 }
 BENCHMARK(BM_GrdeclReadReekMesh)->Unit(benchmark::kMillisecond);
 
 void BM_GrdeclReadReekMeshAndModel(benchmark::State& state) {
-  const auto kReek = reek();
-  if (!std::filesystem::exists(kReek)) {
-    state.SkipWithError("needs ../shared/data: absent");
-    return;
-  }
-  const auto bytes = std::filesystem::file_size(kReek);
-  for (auto _ : state) {
-    const auto deck = basinmesh::grdecl::read_grdecl(kReek);
+  on_reek(state, [](const auto& path, const auto&) {
+    const auto deck = basinmesh::grdecl::read_grdecl(path);
     benchmark::DoNotOptimize(basinmesh::grdecl::build_volume_mesh(deck));
     benchmark::DoNotOptimize(basinmesh::grdecl::build_basin_model(deck));
-  }
-  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+  });
 }
 BENCHMARK(BM_GrdeclReadReekMeshAndModel)->Unit(benchmark::kMillisecond);
 

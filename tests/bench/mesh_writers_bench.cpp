@@ -5,6 +5,7 @@
 // files (VTU's are zlib-compressed, so compare its cells/s too).
 #include "mesh_samples.hpp"
 #include "msh.hpp"
+#include "temp_dir.hpp"
 #include "tetgen.hpp"
 #include "vtk_conversion.hpp"
 
@@ -12,8 +13,6 @@
 
 #include <filesystem>
 #include <string>
-
-#include <unistd.h>
 
 namespace {
 
@@ -29,17 +28,16 @@ const basinmesh::VolumeMesh& tets() {
   return mesh;
 }
 
+// A file in the benchmarks' temporary folder (removed at exit with what is left in it).
 fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("basinmesh-bench-mesh-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  static const basinmesh::test::TempDir dir("bench-mesh");
   return dir / name;
 }
 
-// Each benchmark removes what it wrote (and the folder once empty), whichever ran.
+// Each benchmark removes what it wrote, so that the next one has the disk space.
 void clean(std::initializer_list<fs::path> files) {
   std::error_code ignored;
   for (const auto& f : files) fs::remove(f, ignored);
-  fs::remove(scratch("x").parent_path(), ignored);
 }
 
 std::uint64_t size_of(const fs::path& stem, std::initializer_list<const char*> extensions) {
@@ -54,40 +52,38 @@ void report(benchmark::State& state, std::uint64_t bytes, std::size_t cells) {
   state.counters["file_MB"] = static_cast<double>(bytes) / 1e6;
 }
 
-void BM_WriteMsh1MHex(benchmark::State& state) {
-  const auto& mesh = hexes();
-  const auto path = scratch("block.msh");
+// `write(mesh, path)` once an iteration, reported by the bytes it says it wrote and by cells.
+template <class Write>
+void write_mesh(benchmark::State& state, const basinmesh::VolumeMesh& mesh, const fs::path& path, const Write& write) {
   std::uint64_t bytes = 0;
-  for (auto _ : state) bytes = basinmesh::write_msh(mesh, path).bytes;
+  for (auto _ : state) bytes = write(mesh, path).bytes;
   report(state, bytes, mesh.cell_count());
+}
+
+void BM_WriteMsh1MHex(benchmark::State& state) {
+  const auto path = scratch("block.msh");
+  write_mesh(state, hexes(), path, [](const auto& mesh, const auto& file) { return basinmesh::write_msh(mesh, file); });
   clean({path});
 }
 
 void BM_WriteTetgen6MTets(benchmark::State& state) {
-  const auto& mesh = tets();
   const auto path = scratch("block.ele");
-  std::uint64_t bytes = 0;
-  for (auto _ : state) bytes = basinmesh::write_tetgen(mesh, path).bytes;
-  report(state, bytes, mesh.cell_count());
+  write_mesh(state, tets(), path,
+             [](const auto& mesh, const auto& file) { return basinmesh::write_tetgen(mesh, file); });
   const auto stem = basinmesh::tetgen_stem(path);
   clean({basinmesh::tetgen_file(stem, ".node"), path, basinmesh::tetgen_file(stem, ".face")});
 }
 
-void BM_WriteVtu1MHex(benchmark::State& state) {
-  const auto& mesh = hexes();
-  const auto path = scratch("block.vtu");
+// writers.vtu on `mesh` into scratch file `name`: the bytes of the VTU and of its faces VTP.
+void write_vtu(benchmark::State& state, const basinmesh::VolumeMesh& mesh, const std::string& name) {
+  const auto path = scratch(name);
   for (auto _ : state) basinmesh::write_vtu(mesh, path);
   report(state, fs::file_size(path) + fs::file_size(basinmesh::faces_path(path)), mesh.cell_count());
   clean({path, basinmesh::faces_path(path)});
 }
 
-void BM_WriteVtu6MTets(benchmark::State& state) {
-  const auto& mesh = tets();
-  const auto path = scratch("tets.vtu");
-  for (auto _ : state) basinmesh::write_vtu(mesh, path);
-  report(state, fs::file_size(path) + fs::file_size(basinmesh::faces_path(path)), mesh.cell_count());
-  clean({path, basinmesh::faces_path(path)});
-}
+void BM_WriteVtu1MHex(benchmark::State& state) { write_vtu(state, hexes(), "block.vtu"); }
+void BM_WriteVtu6MTets(benchmark::State& state) { write_vtu(state, tets(), "tets.vtu"); }
 
 void BM_ReadMsh1MHex(benchmark::State& state) {
   const auto path = scratch("read.msh");

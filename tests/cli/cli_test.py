@@ -5,10 +5,12 @@ import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 import unittest
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
@@ -24,12 +26,8 @@ def run(*args, env_plugins=None, cwd=None, timeout=60):
     return subprocess.run([BIN, *args], capture_output=True, text=True, cwd=cwd, env=env, timeout=timeout)
 
 
-class Command(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-cli-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class Command(TempDirTestCase):
+    tmp_prefix = "cli"
 
     def test_version_and_help_on_every_verb(self):
         r = run("--version")

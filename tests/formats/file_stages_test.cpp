@@ -5,6 +5,8 @@
 #include <basinmesh/file_stages.hpp>
 #include <basinmesh/strings.hpp>
 
+#include "temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -118,8 +120,7 @@ TEST(FileStages, ReaderStopsWhenCancelled) {
 }
 
 TEST(FileStages, WriterWritesThroughATemporaryAndSaysWhatItWrote) {
-  const auto dir = std::filesystem::temp_directory_path() / "basinmesh_file_stages_test";
-  std::filesystem::remove_all(dir);
+  const test::TempDir dir;
   FakeContext ctx;
   ctx.params_.set("path", (dir / "sub" / "out.t").string());
   Writer writer;
@@ -132,12 +133,11 @@ TEST(FileStages, WriterWritesThroughATemporaryAndSaysWhatItWrote) {
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir / "sub")) ++files;
   EXPECT_EQ(files, 1U);  // no temporary left
-  std::filesystem::remove_all(dir);
 }
 
 TEST(FileStages, WriterWritesNothingWhenCancelled) {
-  const auto dir = std::filesystem::temp_directory_path() / "basinmesh_file_stages_cancel";
-  std::filesystem::remove_all(dir);
+  const test::TempDir temp;
+  const auto dir = temp / "out";  // a folder the writer would create
   FakeContext ctx;
   ctx.params_.set("path", (dir / "out.t").string());
   ctx.cancel = true;

@@ -8,7 +8,7 @@ namespace basinmesh {
 namespace {
 
 TEST(AtomicFile, MakesTheMissingFolderAndCommitsWhole) {
-  test::ScratchDir scratch;
+  test::TempDir scratch;
   const auto target = scratch.path() / "new" / "sub" / "report.txt";
   {
     AtomicFile file(target);
@@ -16,12 +16,12 @@ TEST(AtomicFile, MakesTheMissingFolderAndCommitsWhole) {
     EXPECT_FALSE(std::filesystem::exists(target));
     file.commit();
   }
-  EXPECT_EQ(test::read_text(target), "whole\n");
+  EXPECT_EQ(test::contents(target), "whole\n");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(target.parent_path()), {}), 1);  // no temporary
 }
 
 TEST(AtomicFile, AFailedWriteLeavesNeitherFileNorTheFoldersItMade) {
-  test::ScratchDir scratch;
+  test::TempDir scratch;
   std::filesystem::create_directories(scratch.path() / "kept");
   std::ofstream(scratch.path() / "kept" / "other.txt") << "a concurrent writer's\n";
   {
@@ -33,12 +33,12 @@ TEST(AtomicFile, AFailedWriteLeavesNeitherFileNorTheFoldersItMade) {
     std::ofstream(file.temporary()) << "half";
   }
   EXPECT_FALSE(std::filesystem::exists(scratch.path() / "new"));
-  EXPECT_EQ(test::read_text(scratch.path() / "kept" / "other.txt"), "a concurrent writer's\n");
+  EXPECT_EQ(test::contents(scratch.path() / "kept" / "other.txt"), "a concurrent writer's\n");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(scratch.path() / "kept"), {}), 1);
 }
 
 TEST(AtomicFile, BelowAFileTheCommitFailsNamingThePath) {
-  test::ScratchDir scratch;
+  test::TempDir scratch;
   std::ofstream(scratch.path() / "plain") << "a file, not a folder";
   AtomicFile file(scratch.path() / "plain" / "report.txt");
   std::ofstream(file.temporary()) << "lost";

@@ -16,7 +16,7 @@ const std::filesystem::path kValid = test::kSourceDir / "tests/workflows/valid";
 class Executor : public ::testing::Test {
  protected:
   Session session{{test::test_plugins("testing")}};
-  test::ScratchDir scratch;
+  test::TempDir scratch;
 
   // The workflow, copied into the scratch folder so its relative outputs land there.
   Plan plan(const std::string& name, const std::vector<std::string>& sets = {}) {
@@ -47,7 +47,7 @@ TEST_F(Executor, RunsASharedPrefixOnceAndBranchesConcurrently) {
   const auto& b = result.stages[2];
   EXPECT_LT(a.start_seconds, b.start_seconds + b.wall_seconds);
   EXPECT_LT(b.start_seconds, a.start_seconds + a.wall_seconds);
-  EXPECT_EQ(test::read_text(scratch.path() / "out/diamond.name"), "a.model=a(m)+b.model=b(m)\n");
+  EXPECT_EQ(test::contents(scratch.path() / "out/diamond.name"), "a.model=a(m)+b.model=b(m)\n");
   const auto report = run_report_json(p, result);
   EXPECT_NE(report.find("\"id\": \"read\""), std::string::npos);
   EXPECT_NE(report.find("\"parties\": 2"), std::string::npos);
@@ -108,7 +108,7 @@ TEST_F(Executor, GivesTheSameResultAtAnyThreadCount) {
     options.threads = threads;
     const auto result = execute(plan("diamond"), options);
     ASSERT_EQ(result.status, StageStatus::ok) << result.error;
-    const auto text = test::read_text(scratch.path() / "out/diamond.name");
+    const auto text = test::contents(scratch.path() / "out/diamond.name");
     if (first.empty()) first = text;
     EXPECT_EQ(text, first) << threads << " threads";
   }

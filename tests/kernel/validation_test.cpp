@@ -22,12 +22,12 @@ Session* InvalidWorkflow::session = nullptr;
 TEST_P(InvalidWorkflow, GivesTheExpectedDiagnostics) {
   const std::string name = GetParam();
   Diagnostics diags;
-  const auto text = test::read_text(kCases / (name + ".yaml"));
+  const auto text = test::contents(kCases / (name + ".yaml"));
   const Workflow wf = parse_workflow_text(text, kCases / (name + ".yaml"), name + ".yaml", diags);
   const auto plan = validate(wf, session->registry(), diags);
   EXPECT_FALSE(plan.has_value());
   EXPECT_TRUE(diags.has_errors());
-  EXPECT_EQ(diags.to_text(), test::read_text(kCases / (name + ".expected")));
+  EXPECT_EQ(diags.to_text(), test::contents(kCases / (name + ".expected")));
 }
 
 std::vector<std::string> cases() {
@@ -53,15 +53,18 @@ class Overrides : public ::testing::Test {
     EXPECT_FALSE(d.has_errors());
     return wf;
   }
+  // The workflow with `overrides` applied as --set options 1, 2, ... of the command line.
+  Workflow with_overrides(std::initializer_list<const char*> overrides, Diagnostics& d) {
+    auto wf = workflow();
+    int option = 0;
+    for (const char* o : overrides) apply_override(wf, o, ++option, d);
+    return wf;
+  }
 };
 
 TEST_F(Overrides, AreValidatedLikeTheFile) {
   Diagnostics d;
-  auto wf = workflow();
-  apply_override(wf, "p.cells=[200,150,3]", 1, d);
-  apply_override(wf, "p.wieghts=uniform", 2, d);
-  apply_override(wf, "q.count=2", 3, d);
-  apply_override(wf, "nonsense", 4, d);
+  auto wf = with_overrides({"p.cells=[200,150,3]", "p.wieghts=uniform", "q.count=2", "nonsense"}, d);
   EXPECT_FALSE(validate(wf, session.registry(), d).has_value());
   EXPECT_EQ(d.to_text(),
             "--set:3:1: error[unknown-stage]: --set names no stage 'q' of this workflow\n"
@@ -76,10 +79,7 @@ TEST_F(Overrides, AreValidatedLikeTheFile) {
 
 TEST_F(Overrides, SetValuesAndResolvePathsAgainstTheWorkingFolder) {
   Diagnostics d;
-  auto wf = workflow();
-  apply_override(wf, "p.cells=[200, 150]", 1, d);
-  apply_override(wf, "p.weights=uniform", 2, d);
-  apply_override(wf, "read.label=x y", 3, d);
+  auto wf = with_overrides({"p.cells=[200, 150]", "p.weights=uniform", "read.label=x y"}, d);
   const auto plan = validate(wf, session.registry(), d);
   ASSERT_TRUE(plan.has_value()) << d.to_text();
   const auto& p = plan->find("p")->params;

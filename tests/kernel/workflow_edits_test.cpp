@@ -20,7 +20,7 @@ const char* const kChain =
 class WorkflowEdits : public ::testing::Test {
  protected:
   Session session{{test::test_plugins("testing")}};
-  test::ScratchDir scratch;
+  test::TempDir scratch;
 
   Workflow parse(const std::string& text) {
     Diagnostics d;
@@ -39,7 +39,7 @@ class WorkflowEdits : public ::testing::Test {
     for (const auto& s : plan->stages) ids += (ids.empty() ? "" : " ") + s.id;
     return ids;
   }
-  std::string written(const std::string& file) { return test::read_text(scratch.path() / "out" / file); }
+  std::string written(const std::string& file) { return test::contents(scratch.path() / "out" / file); }
 };
 
 TEST_F(WorkflowEdits, SkipPassesTheInputThrough) {

@@ -76,10 +76,10 @@ TEST(GridRefinement, AColumnAndARowThroughOneCellOfEveryHorizon) {
       }
     for (std::uint32_t j = 0; j + 1 < refined.nj; ++j)
       for (std::uint32_t i = 0; i + 1 < refined.ni; ++i) {
-        const Vec2& a = r.uv[refined.node(i, j)];
-        const Vec2& b = r.uv[refined.node(i + 1, j)];
-        const Vec2& c = r.uv[refined.node(i + 1, j + 1)];
-        const Vec2& d = r.uv[refined.node(i, j + 1)];
+        const auto corner = [&](std::uint32_t ci, std::uint32_t cj) -> const Vec2& {
+          return r.uv[refined.node(ci, cj)];
+        };
+        const Vec2 &a = corner(i, j), &b = corner(i + 1, j), &c = corner(i + 1, j + 1), &d = corner(i, j + 1);
         EXPECT_TRUE(cross(a, b, d) > 0 && cross(b, c, a) > 0 && cross(c, d, b) > 0 && cross(d, a, c) > 0)
             << i << "," << j;
       }

@@ -4,15 +4,15 @@ import json
 import math
 import os
 import re
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
@@ -54,12 +54,8 @@ def synthetic_volume(faults, thicknesses):
     return area * sum(thicknesses)
 
 
-class Mesher(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-cgm-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class Mesher(TempDirTestCase):
+    tmp_prefix = "cgm"
 
     def run_text(self, text, *args, env=None):
         wf = self.tmp / "wf.yaml"
@@ -398,12 +394,13 @@ class Mesher(unittest.TestCase):
 
 
 
-class FaultBands(unittest.TestCase):
+class FaultBands(TempDirTestCase):
     """matchers.nearest placement: per_horizon (the paper's): each horizon's fault path on its own
     nearest grid line, so the walls move between horizons and the columns stay vertical; the
     columns a fault crosses inside a layer are filled by TetGen (assemblers.columns' fault bands)."""
 
-    setUp, tearDown, run_text, check, ringmesh = Mesher.setUp, Mesher.tearDown, Mesher.run_text, Mesher.check, Mesher.ringmesh
+    tmp_prefix = Mesher.tmp_prefix
+    run_text, check, ringmesh = Mesher.run_text, Mesher.check, Mesher.ringmesh
 
     def layers_and_sides(self, vtu, faults, thicknesses):
         """Every cell between its own two horizons on its own side of each (north-south, planar)

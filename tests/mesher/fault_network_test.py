@@ -5,10 +5,8 @@ faults that cross (X), all meshed valid and conforming with the box's volume exa
 per horizon."""
 import itertools
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
@@ -16,6 +14,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fault_network_model as network  # noqa: E402
 from chain import cgm_workflow, read_gocad  # noqa: E402
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 VOLUME = network.NX * network.STEP * network.NY * network.STEP * (network.TOP - network.BASE)
@@ -35,12 +35,8 @@ NETWORKS = {
 }
 
 
-class FaultNetworks(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-network-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class FaultNetworks(TempDirTestCase):
+    tmp_prefix = "network"
 
     def mesh(self, faults, placement="auto", cells=(50, 30)):
         model, out = self.tmp / "model.ts", self.tmp / "mesh.vtu"

@@ -3,16 +3,16 @@ on a model built here as GOCAD TSurf: a 10 km x 6 km box, flat top and bottom ho
 cut by a vertical fault whose throw tapers to zero at both tips and away from the fault. The top and
 bottom are flat, so the mesh's volume is the box's exactly; it must be valid and conforming."""
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from chain import cgm_workflow, read_gocad  # noqa: E402
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 STEP = 200.0  # m between the horizons' vertices
@@ -99,13 +99,12 @@ def model(slits):
     return text
 
 
-class IsolatedFault(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-isolated-"))
-        self.model = self.tmp / "model.ts"
+class IsolatedFault(TempDirTestCase):
+    tmp_prefix = "isolated"
 
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+    def setUp(self):
+        super().setUp()
+        self.model = self.tmp / "model.ts"
 
     def mesh(self, placement, cells):
         out = self.tmp / f"{placement}-{cells[0]}.vtu"

@@ -9,16 +9,16 @@ no other fault) the bottom is the top moved down by the total thickness. Hence f
 first and last horizons uncut whenever the horizons differ in plan."""
 import math
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from chain import cgm_workflow, read_synthetic  # noqa: E402
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 THICKNESSES = (250, 300, 200, 350)  # five horizons
@@ -50,12 +50,8 @@ def volume(faults, thicknesses=THICKNESSES):
     return area * sum(thicknesses)
 
 
-class IsolatedFault(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-isolated-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class IsolatedFault(TempDirTestCase):
+    tmp_prefix = "isolated"
 
     def mesh(self, faults, **kw):
         """Meshes the basin with each placement: valid, conforming, the exact volume, and faces on the

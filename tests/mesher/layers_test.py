@@ -5,10 +5,8 @@ style. Faulted basins too: across a fault each side's sub-layer points cut the o
 mesh must stay conforming there."""
 import math
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
@@ -18,6 +16,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fault_network_model as network  # noqa: E402
 from chain import cgm_workflow, read_gocad, read_synthetic  # noqa: E402
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 SOURCE = Path(__file__).resolve().parents[2]
@@ -33,12 +33,8 @@ def heave_volume(dip, throw):
     return (BOX[0] - throw / math.tan(math.radians(dip))) * BOX[1] * sum(THICKNESSES)
 
 
-class Layering(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-layers-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class Layering(TempDirTestCase):
+    tmp_prefix = "layers"
 
     def run_chain(self, read, layering, name, cells=(40, 24), placement="auto"):
         out = self.tmp / name / "mesh.vtu"
@@ -169,12 +165,8 @@ class Layering(unittest.TestCase):
 
 
 
-class TenCellsPerLayerOnModels(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-layers-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class TenCellsPerLayerOnModels(TempDirTestCase):
+    tmp_prefix = "layers"
 
     def test_ringmesh_models_with_ten_cells_per_layer(self):
         # `basinmesh mesh MODEL OUT --set layer.cells=10`: shared placement on modelA2 and modelA4 (where the

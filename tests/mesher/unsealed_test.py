@@ -7,10 +7,8 @@ A border edge that lies on no surface is refused when the model is read, naming 
 import math
 import os
 import re
-import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
@@ -18,6 +16,8 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 THICKNESSES = (250, 300, 200, 350)
@@ -146,12 +146,8 @@ def unseal(ts_path, gap):
     return moved
 
 
-class Unsealed(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-unsealed-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class Unsealed(TempDirTestCase):
+    tmp_prefix = "unsealed"
 
     def run_yaml(self, name, text):
         wf = self.tmp / name

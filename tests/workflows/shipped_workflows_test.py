@@ -5,7 +5,6 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
 
@@ -13,20 +12,21 @@ SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
 BIN = os.environ["BASINMESH_BIN"]
 sys.path.insert(0, str(SOURCE / "tests" / "mesher"))
 import mesh_checker  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 
-class ShippedWorkflows(unittest.TestCase):
+class ShippedWorkflows(TempDirTestCase):
+    tmp_prefix = "shipped"
+
     def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-shipped-"))
+        super().setUp()
         # What a clone holds that the workflows may read; no ../shared beside it.
         self.repo = self.tmp / "clone"
         for part in ("workflows", "share"):
             shutil.copytree(SOURCE / part, self.repo / part)
         self.work = self.tmp / "elsewhere"
         self.work.mkdir()
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
 
     def test_every_shipped_workflow_runs_from_a_clone(self):
         workflows = sorted((self.repo / "workflows").glob("*.yaml"))

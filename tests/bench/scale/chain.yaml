@@ -1,6 +1,7 @@
 # The scale chain of tests/bench/scale/versus_gmsh.sh: ten layers of 200 m over a 10 km x 6 km box
 # (sources.synthetic, resolution 50 m), no fault unless --set basin.fault_x=... gives some, one Coons grid
-# of grid.cells per horizon, stacked into hexahedra and written as binary MSH 4.1 with only its path set.
+# of grid.cells per horizon, stacked into hexahedra and written by writers.msh with only its path set (ASCII MSH
+# 4.1; --set write.binary=true for binary).
 basinmesh: 1
 name: scale
 stages:

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Ours against Gmsh's own layered box, side by side in one run: ten layers over a 10 km x 6 km box,
-# N x N cells a side (N*N*10 hexahedra), binary MSH 4.1 out. Gmsh: a transfinite quad surface,
+# N x N cells a side (N*N*10 hexahedra). Gmsh (binary MSH 4.1 out): a transfinite quad surface,
 # recombined and extruded in 10 layers, one thread. Ours: tests/bench/scale/chain.yaml, unfaulted and
 # with three faults. Prints one line per run: what, N, seconds, peak MB, cells.
 #   tests/bench/scale/versus_gmsh.sh [BUILD_DIR] [N...]      (default: build, 316 1000)

@@ -8,9 +8,5 @@ target_link_libraries(basinmesh_mesh_samples PUBLIC basinmesh::kernel PRIVATE ba
 basinmesh_add_gtest(msh SOURCES msh_test.cpp LIBRARIES basinmesh_gmsh_core basinmesh_mesh_samples)
 add_dependencies(test_msh test_plugins basinmesh_plugin_gmsh)
 
-add_executable(msh_write_sample msh_write_sample.cpp)
-target_link_libraries(msh_write_sample PRIVATE basinmesh_gmsh_core basinmesh_mesh_samples basinmesh_warnings)
-set_target_properties(msh_write_sample PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-
-basinmesh_add_python_test(msh formats/gmsh/check_msh.py)
-set_property(TEST py_msh APPEND PROPERTY ENVIRONMENT "BASINMESH_MSH_SAMPLE=$<TARGET_FILE:msh_write_sample>")
+basinmesh_add_sample_check(msh PROGRAM msh_write_sample SCRIPT formats/gmsh/check_msh.py
+                           VARIABLE BASINMESH_MSH_SAMPLE LIBRARIES basinmesh_gmsh_core basinmesh_mesh_samples)

@@ -19,12 +19,15 @@ physical group, then checks that
   * `basinmesh convert` of a bad MSH fails with the corpus message and leaves no
     output, and of a good one writes a VTU.
 """
-import json
 import os
 import re
 import subprocess
 import sys
 import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "support"))
+from testing import check_convert_refused, report, sample_program, write_samples  # noqa: E402
 
 failures = []
 
@@ -187,13 +190,8 @@ def check_cli(tmp):
         return
     corpus = os.path.join(source, "tests", "corpus", "msh")
     for case in ["letter_in_coordinate", "missing_node", "empty", "random_bytes"]:
-        out = os.path.join(tmp, f"{case}.vtu")
-        r = subprocess.run([binary, "convert", os.path.join(corpus, case + ".msh"), out], capture_output=True,
-                           text=True, timeout=60)
-        expected = open(os.path.join(corpus, case + ".expected")).read().strip()
-        check(r.returncode != 0, f"convert {case}: exit 0")
-        check(expected.split(":", 1)[1] in r.stderr, f"convert {case}: stderr {r.stderr!r}, expected {expected!r}")
-        check(not os.path.exists(out), f"convert {case}: left {out}")
+        check_convert_refused(check, binary, case, os.path.join(corpus, case + ".msh"),
+                              os.path.join(tmp, f"{case}.vtu"), os.path.join(corpus, case + ".expected"))
     out = os.path.join(tmp, "mixed.vtu")
     r = subprocess.run([binary, "convert", os.path.join(tmp, "mixed.msh"), out], capture_output=True, text=True,
                        timeout=60)
@@ -201,13 +199,9 @@ def check_cli(tmp):
 
 
 def main():
-    sample = os.environ.get("BASINMESH_MSH_SAMPLE")
-    if not sample:
-        print("BASINMESH_MSH_SAMPLE is not set")
-        return 1
+    sample = sample_program("BASINMESH_MSH_SAMPLE")
     with tempfile.TemporaryDirectory() as tmp:
-        r = subprocess.run([sample, tmp], capture_output=True, text=True, check=True)
-        meshes = json.loads(r.stdout)
+        meshes = write_samples(sample, tmp)
         for name, mesh in meshes.items():
             path = os.path.join(tmp, name)
             types, groups = expected_counts(mesh)
@@ -218,9 +212,7 @@ def main():
             print(f"{name}: {len(mesh['points']) // 3} nodes, types {types}, groups {groups}, "
                   f"min volume {min(volumes):.6g}")
         check_cli(tmp)
-    for f in failures:
-        print("FAIL:", f)
-    return 1 if failures else 0
+    return report(failures)
 
 
 if __name__ == "__main__":

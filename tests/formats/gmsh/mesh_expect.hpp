@@ -1,6 +1,8 @@
 #pragma once
-// GoogleTest helpers shared by the mesh-file tests: a temporary folder per
-// test, bit-exact mesh comparison, and the bad-input corpus runner.
+// GoogleTest helpers shared by the mesh-file tests: bit-exact mesh comparison and the bad-input
+// corpus runner; the temporary folder per test (TempDirTest) comes from tests/support.
+#include "temp_dir_test.hpp"
+
 #include <gtest/gtest.h>
 #include <basinmesh/data/volume_mesh.hpp>
 
@@ -14,29 +16,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace basinmesh::test {
 
 namespace fs = std::filesystem;
-
-class TempDirTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("basinmesh-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-                                        std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  [[nodiscard]] std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.insert(entry.path().filename().string());
-    return names;
-  }
-  fs::path dir_;
-};
 
 // Captures stdout and stderr while it lives (gtest's capture), restoring them even when a test
 // fails or throws in between: what a reader printed, which should be nothing.
@@ -61,16 +43,6 @@ class CapturedOutput {
  private:
   bool done_ = false;
 };
-
-inline std::string contents(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-inline void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
 
 // Same bits (NaN equals NaN of the same pattern): what "bit-exact" means for a round trip.
 inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {

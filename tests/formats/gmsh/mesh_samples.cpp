@@ -3,6 +3,8 @@
 #include <basinmesh/json_writer.hpp>
 
 #include <array>
+#include <exception>
+#include <iostream>
 #include <stdexcept>
 #include <vector>
 
@@ -179,19 +181,6 @@ double cell_volume(const VolumeMesh& mesh, std::size_t c) {
   return 0;
 }
 
-namespace {
-template <class T>
-void write_list(JsonWriter& json, std::string_view key, const std::vector<T>& values) {
-  json.key(key).begin_array();
-  for (const auto& v : values) {
-    if constexpr (std::is_integral_v<T>)
-      json.value(static_cast<std::int64_t>(v));
-    else
-      json.value(v);
-  }
-  json.end_array();
-}
-
 void write_arrays(JsonWriter& json, std::string_view key, const std::vector<NamedArray>& arrays) {
   json.key(key).begin_array();
   for (const auto& a : arrays) {
@@ -201,11 +190,8 @@ void write_arrays(JsonWriter& json, std::string_view key, const std::vector<Name
   }
   json.end_array();
 }
-}  // namespace
 
-std::string to_json(const VolumeMesh& mesh) {
-  JsonWriter json(0);
-  json.begin_object();
+void write_mesh_fields(JsonWriter& json, const VolumeMesh& mesh) {
   write_list(json, "points", mesh.points);
   write_list(json, "cell_types", mesh.cell_types);
   write_list(json, "offsets", mesh.offsets);
@@ -216,6 +202,27 @@ std::string to_json(const VolumeMesh& mesh) {
   write_list(json, "face_connectivity", mesh.face_connectivity);
   write_list(json, "face_tag", mesh.face_tag);
   write_list(json, "face_tag_names", mesh.face_tag_names);
+}
+
+int run_sample_writer(int argc, char** argv, const char* program, const char* usage, int min_args, int max_args,
+                      const std::function<void(const std::vector<std::string>& args)>& write) {
+  if (argc - 1 < min_args || argc - 1 > max_args) {
+    std::cerr << "usage: " << program << " " << usage << "\n";
+    return 2;
+  }
+  try {
+    write(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const std::exception& e) {
+    std::cerr << program << ": " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+std::string to_json(const VolumeMesh& mesh) {
+  JsonWriter json(0);
+  json.begin_object();
+  write_mesh_fields(json, mesh);
   json.end_object();
   return json.str();
 }

@@ -3,9 +3,10 @@
 // (sparse tags, unordered elements, lines, parametric nodes), the bad-input
 // corpus, no file left behind on failure, and the stages through the kernel.
 #include "msh.hpp"
+#include "expect_identification.hpp"
 #include "mesh_expect.hpp"
 #include "mesh_samples.hpp"
-#include "run_workflow.hpp"
+#include "workflow_test.hpp"
 
 #include <basinmesh/executor.hpp>
 #include <basinmesh/session.hpp>
@@ -22,9 +23,6 @@ namespace basinmesh {
 namespace {
 
 namespace fs = std::filesystem;
-using test::contents;
-using test::expect_same_mesh;
-using test::write_text;
 
 class Msh : public test::TempDirTest {};
 
@@ -49,7 +47,7 @@ TEST_F(Msh, MixedMeshRoundTripsBitForBit) {
   write_msh(mesh, dir_ / "mixed.msh");
   MshReadNotes notes;
   const auto back = read_msh(dir_ / "mixed.msh", &notes);
-  expect_same_mesh(back, mesh);
+  test::expect_same_mesh(back, mesh);
   EXPECT_TRUE(notes.messages.empty()) << notes.messages.front();
   EXPECT_EQ(files(), std::set<std::string>{"mixed.msh"});
 }
@@ -57,7 +55,7 @@ TEST_F(Msh, MixedMeshRoundTripsBitForBit) {
 TEST_F(Msh, BlocksRoundTrip) {
   for (const auto& mesh : {test::hex_block(4, 3, 2), test::tetrahedralize(test::hex_block(3, 2, 2))}) {
     write_msh(mesh, dir_ / "block.msh");
-    expect_same_mesh(read_msh(dir_ / "block.msh"), mesh);
+    test::expect_same_mesh(read_msh(dir_ / "block.msh"), mesh);
   }
 }
 
@@ -65,15 +63,15 @@ TEST_F(Msh, WithoutLayersOneVolumeGroupAndNoArray) {
   auto mesh = test::hex_block(2, 2, 1);
   mesh.cell_data.clear();
   write_msh(mesh, dir_ / "m.msh");
-  const auto text = contents(dir_ / "m.msh");
+  const auto text = test::contents(dir_ / "m.msh");
   EXPECT_NE(text.find("3 1 \"volume\"\n"), std::string::npos);
-  expect_same_mesh(read_msh(dir_ / "m.msh"), mesh);
+  test::expect_same_mesh(read_msh(dir_ / "m.msh"), mesh);
 }
 
 TEST_F(Msh, FileHoldsGmshNodeOrderAndGroups) {
   const auto mesh = test::mixed_mesh();
   write_msh(mesh, dir_ / "mixed.msh");
-  const auto text = contents(dir_ / "mixed.msh");
+  const auto text = test::contents(dir_ / "mixed.msh");
   EXPECT_TRUE(text.starts_with("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"));
   EXPECT_NE(text.find("3 1 \"layer_1\"\n3 2 \"layer_2\"\n2 1 \"H1\"\n2 2 \"F1\"\n2 3 \"boundary\"\n2 4 \"unused\"\n"
                       "2 5 \"untagged_faces\"\n"),
@@ -109,7 +107,7 @@ TEST_F(Msh, ShortestExactNumbers) {
   const double values[] = {0.1, 1e-300, -0.0, 5e-324, 1.7976931348623157e308, 459621.0512345678};
   for (double v : values) mesh.add_point({v, -v, v / 3});
   write_msh(mesh, dir_ / "p.msh");
-  const auto text = contents(dir_ / "p.msh");
+  const auto text = test::contents(dir_ / "p.msh");
   EXPECT_NE(text.find("\n0.1 -0.1 0.03333333333333333\n"), std::string::npos);
   EXPECT_NE(text.find("\n-0 0 -0\n"), std::string::npos);
   EXPECT_NE(text.find("\n5e-324 -5e-324 0\n"), std::string::npos);
@@ -145,9 +143,9 @@ TEST_F(Msh, ForeignFeatures) {
   const auto mesh = parse_msh(text, "foreign.msh", &notes);
   // Points in tag order 10 20 30 400.
   EXPECT_EQ(mesh.points, (std::vector<double>{0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0}));
-  EXPECT_EQ(mesh.connectivity, (std::vector<std::int64_t>{0, 1, 3, 2}));
+  EXPECT_EQ(mesh.connectivity, (std::vector<MeshIndex>{0, 1, 3, 2}));
   // Faces in tag order: 40 (surface 2, unnamed group 4), 50 (surface 1, "wall").
-  EXPECT_EQ(mesh.face_connectivity, (std::vector<std::int64_t>{0, 2, 3, 0, 3, 1}));
+  EXPECT_EQ(mesh.face_connectivity, (std::vector<MeshIndex>{0, 2, 3, 0, 3, 1}));
   EXPECT_EQ(mesh.face_tag_names, (std::vector<std::string>{"physical_4", "wall"}));
   EXPECT_EQ(mesh.face_tag, (std::vector<std::int32_t>{0, 1}));
   ASSERT_EQ(mesh.cell_data.size(), 2U);
@@ -161,8 +159,8 @@ TEST_F(Msh, ForeignFeatures) {
 
 TEST_F(Msh, CorpusOfBadFiles) {
   // binary.msh is a binary MSH header with nothing after it.
-  const auto cases =
-      test::run_corpus("msh", ".msh", [](const fs::path& file) { (void)parse_msh(contents(file), file.filename()); });
+  const auto cases = test::run_corpus(
+      "msh", ".msh", [](const fs::path& file) { (void)parse_msh(test::contents(file), file.filename()); });
   EXPECT_GE(cases, 15U);
 }
 
@@ -191,8 +189,8 @@ TEST_F(Msh, BinaryReadsBackAsTheAsciiFileDoes) {
     MshReadNotes ascii_notes, binary_notes;
     const auto from_ascii = read_msh(ascii, &ascii_notes);
     const auto from_binary = read_msh(binary, &binary_notes);
-    expect_same_mesh(from_binary, from_ascii);
-    expect_same_mesh(from_binary, mesh);
+    test::expect_same_mesh(from_binary, from_ascii);
+    test::expect_same_mesh(from_binary, mesh);
     EXPECT_EQ(binary_notes.messages, ascii_notes.messages);
   }
 }
@@ -200,7 +198,7 @@ TEST_F(Msh, BinaryReadsBackAsTheAsciiFileDoes) {
 TEST_F(Msh, BinaryFileLayout) {
   const auto mesh = test::mixed_mesh();
   write_msh(mesh, dir_ / "b.msh", binary_options());
-  const auto text = contents(dir_ / "b.msh");
+  const auto text = test::contents(dir_ / "b.msh");
   constexpr char kHeader[] = "$MeshFormat\n4.1 1 8\n\x01\0\0\0\n$EndMeshFormat\n";
   EXPECT_TRUE(text.starts_with(std::string_view(kHeader, sizeof kHeader - 1)));
   // Physical names and the section markers stay text.
@@ -223,7 +221,7 @@ TEST_F(Msh, BinaryFileLayout) {
 
 TEST_F(Msh, TruncatedBinaryFilesFailCleanly) {
   write_msh(test::mixed_mesh(), dir_ / "b.msh", binary_options());
-  const auto text = contents(dir_ / "b.msh");
+  const auto text = test::contents(dir_ / "b.msh");
   for (std::size_t size = 0; size < text.find("$EndElements"); size += 7) {
     SCOPED_TRACE(size);
     EXPECT_THROW((void)parse_msh(std::string_view(text).substr(0, size), "cut.msh"), ParseError);
@@ -231,12 +229,10 @@ TEST_F(Msh, TruncatedBinaryFilesFailCleanly) {
 }
 
 TEST_F(Msh, Identify) {
-  EXPECT_EQ(identify_msh("a.msh", "$MeshFormat\n4.1 0 8\n"), Identification::yes);
-  EXPECT_EQ(identify_msh("a.txt", "\xEF\xBB\xBF\n$MeshFormat\n"), Identification::yes);
-  EXPECT_EQ(identify_msh("a.msh", "$NOD\n3\n"), Identification::unknown);
-  EXPECT_EQ(identify_msh("a.msh", ""), Identification::unknown);
-  EXPECT_EQ(identify_msh("a.ts", "GOCAD TSurf 1\n"), Identification::no);
-  EXPECT_EQ(identify_msh("a.vtu", "<?xml"), Identification::no);
+  test::expect_identification(identify_msh, Identification::yes,
+                              {{"a.msh", "$MeshFormat\n4.1 0 8\n"}, {"a.txt", "\xEF\xBB\xBF\n$MeshFormat\n"}});
+  test::expect_identification(identify_msh, Identification::unknown, {{"a.msh", "$NOD\n3\n"}, {"a.msh", ""}});
+  test::expect_identification(identify_msh, Identification::no, {{"a.ts", "GOCAD TSurf 1\n"}, {"a.vtu", "<?xml"}});
 }
 
 TEST_F(Msh, InconsistentMeshesWriteNothing) {
@@ -273,15 +269,15 @@ TEST_F(Msh, InconsistentMeshesWriteNothing) {
 }
 
 TEST_F(Msh, UnwritableTargetLeavesNothing) {
-  write_text(dir_ / "plain", "a file, not a folder");
+  test::write_text(dir_ / "plain", "a file, not a folder");
   EXPECT_THROW(write_msh(test::mixed_mesh(), dir_ / "plain" / "m.msh"), std::runtime_error);
   EXPECT_EQ(files(), std::set<std::string>{"plain"});
   fs::remove(dir_ / "plain");
-  write_text(dir_ / "old.msh", "old");
+  test::write_text(dir_ / "old.msh", "old");
   fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
   if (::geteuid() != 0) {  // root writes anyway
     EXPECT_THROW(write_msh(test::mixed_mesh(), dir_ / "old.msh"), std::runtime_error);
-    EXPECT_EQ(contents(dir_ / "old.msh"), "old");
+    EXPECT_EQ(test::contents(dir_ / "old.msh"), "old");
   }
   fs::permissions(dir_, fs::perms::owner_all);
 }
@@ -297,23 +293,17 @@ TEST_F(Msh, NoDataOption) {
 }
 
 // ------------------------------------------------------------------------------------------- stages
-class MshStages : public Msh {
- protected:
-  Session session{{default_plugin_dir(), fs::path(BASINMESH_TEST_PLUGIN_DIR) / "testing"}};
-  RunResult run(const std::string& yaml) { return test::run_workflow_text(session, yaml, dir_); }
-};
+class MshStages : public test::WorkflowWithTestingPluginsTest {};
 
 TEST_F(MshStages, DescribeThemselves) {
-  const auto* reader = session.registry().find("readers.msh");
-  ASSERT_NE(reader, nullptr);
-  EXPECT_EQ(reader->descriptor.output("mesh")->type_name, VolumeMesh::kTypeName);
-  EXPECT_EQ(reader->descriptor.param("path")->type, ParamType::path);
-  EXPECT_EQ(reader->descriptor.format()->extensions, std::vector<std::string>{".msh"});
-  EXPECT_EQ(reader->descriptor.format()->identify("x.msh", "$MeshFormat\n"), Identification::yes);
-  const auto* writer = session.registry().find("writers.msh");
-  ASSERT_NE(writer, nullptr);
-  EXPECT_EQ(writer->descriptor.input("mesh")->type_name, VolumeMesh::kTypeName);
-  EXPECT_EQ(writer->descriptor.format()->name, "Gmsh MSH 4.1");
+  const auto& reader = descriptor_of("readers.msh");
+  EXPECT_EQ(reader.output("mesh")->type_name, VolumeMesh::kTypeName);
+  EXPECT_EQ(reader.param("path")->type, ParamType::path);
+  EXPECT_EQ(reader.format()->extensions, std::vector<std::string>{".msh"});
+  EXPECT_EQ(reader.format()->identify("x.msh", "$MeshFormat\n"), Identification::yes);
+  const auto& writer = descriptor_of("writers.msh");
+  EXPECT_EQ(writer.input("mesh")->type_name, VolumeMesh::kTypeName);
+  EXPECT_EQ(writer.format()->name, "Gmsh MSH 4.1");
 }
 
 TEST_F(MshStages, WriteThenReadInAWorkflow) {
@@ -333,7 +323,7 @@ TEST_F(MshStages, WriteThenReadInAWorkflow) {
   ASSERT_EQ(again.status, StageStatus::ok) << again.error;
   EXPECT_NE(again.stages[0].messages[0].find("16 points, 3 cells (3 hexahedra"), std::string::npos)
       << again.stages[0].messages[0];
-  EXPECT_EQ(contents(dir_ / "m.msh"), contents(dir_ / "n.msh"));
+  EXPECT_EQ(test::contents(dir_ / "m.msh"), test::contents(dir_ / "n.msh"));
 }
 
 TEST_F(MshStages, BinaryInAWorkflow) {
@@ -345,12 +335,12 @@ TEST_F(MshStages, BinaryInAWorkflow) {
   ASSERT_EQ(result.status, StageStatus::ok) << result.error;
   EXPECT_TRUE(result.stages[2].messages[0].ends_with(" bytes, binary")) << result.stages[2].messages[0];
   EXPECT_FALSE(result.stages[1].messages[0].ends_with(" bytes, binary"));
-  EXPECT_TRUE(contents(dir_ / "b.msh").starts_with("$MeshFormat\n4.1 1 8\n"));
-  expect_same_mesh(read_msh(dir_ / "b.msh"), read_msh(dir_ / "a.msh"));
+  EXPECT_TRUE(test::contents(dir_ / "b.msh").starts_with("$MeshFormat\n4.1 1 8\n"));
+  test::expect_same_mesh(read_msh(dir_ / "b.msh"), read_msh(dir_ / "a.msh"));
 }
 
 TEST_F(MshStages, BadFileFailsTheStageNamingTheLine) {
-  write_text(dir_ / "bad.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
+  test::write_text(dir_ / "bad.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n");
   const auto result = run("basinmesh: 1\nstages:\n  read: { type: readers.msh, params: { path: bad.msh } }\n");
   EXPECT_NE(result.status, StageStatus::ok);
   EXPECT_NE(result.error.find("bad.msh:2: expected MSH version 4.1, found '2.2'"), std::string::npos) << result.error;

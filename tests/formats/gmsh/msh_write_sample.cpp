@@ -9,12 +9,8 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: msh_write_sample DIR\n";
-    return 2;
-  }
-  try {
-    const std::filesystem::path dir = argv[1];
+  return basinmesh::test::run_sample_writer(argc, argv, "msh_write_sample", "DIR", 1, 1, [](const auto& args) {
+    const std::filesystem::path dir = args[0];
     auto no_layer = basinmesh::test::hex_block(2, 1, 1);
     no_layer.cell_data.clear();
     const std::pair<const char*, basinmesh::VolumeMesh> meshes[] = {
@@ -36,9 +32,5 @@ int main(int argc, char** argv) {
     }
     json.end_object();
     std::cout << json.str() << '\n';
-  } catch (const std::exception& e) {
-    std::cerr << "msh_write_sample: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }

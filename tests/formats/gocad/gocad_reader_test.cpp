@@ -1,6 +1,7 @@
 // readers.gocad on the four ringmesh models and on small texts: counts against
 // an independent line scan, roles and order, z up, border tags, properties.
 #include "gocad_reader.hpp"
+#include "expect_identification.hpp"
 #include "gocad_objects.hpp"
 #include "gocad_test_support.hpp"
 #include "manifold_builder.hpp"
@@ -432,12 +433,13 @@ TEST(GocadText, KeepsEveryTriangleOfANonManifoldSurface) {
 
 TEST(GocadText, IdentifiesItsSignatures) {
   using gocad::identify_gocad;
-  EXPECT_EQ(identify_gocad("a.ts", "GOCAD TSurf 1\nHEADER"), Identification::yes);
-  EXPECT_EQ(identify_gocad("a.ts", "GOCAD Tsurf 1 \r\n"), Identification::yes);
-  EXPECT_EQ(identify_gocad("a.ml", "\xEF\xBB\xBF# comment\nGOCAD Model3d 1\n"), Identification::yes);
-  EXPECT_EQ(identify_gocad("a.pl", "GOCAD PLine 1\n"), Identification::no);
-  EXPECT_EQ(identify_gocad("a.vtu", "<?xml version=\"1.0\"?>"), Identification::unknown);
-  EXPECT_EQ(identify_gocad("a.ts", ""), Identification::unknown);
+  test::expect_identification(identify_gocad, Identification::yes,
+                              {{"a.ts", "GOCAD TSurf 1\nHEADER"},
+                               {"a.ts", "GOCAD Tsurf 1 \r\n"},
+                               {"a.ml", "\xEF\xBB\xBF# comment\nGOCAD Model3d 1\n"}});
+  test::expect_identification(identify_gocad, Identification::no, {{"a.pl", "GOCAD PLine 1\n"}});
+  test::expect_identification(identify_gocad, Identification::unknown,
+                              {{"a.vtu", "<?xml version=\"1.0\"?>"}, {"a.ts", ""}});
 }
 
 }  // namespace

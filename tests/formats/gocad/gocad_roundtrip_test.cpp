@@ -4,9 +4,9 @@
 #include "gocad_reader.hpp"
 #include "gocad_test_support.hpp"
 #include "model_builder.hpp"
-#include "run_workflow.hpp"
 #include "text_scanner.hpp"
 #include "tsurf_writer.hpp"
+#include "workflow_test.hpp"
 
 #include <basinmesh/executor.hpp>
 #include <basinmesh/session.hpp>
@@ -70,7 +70,7 @@ void expect_identical(const BasinModel& a, const BasinModel& b) {
   }
 }
 
-class TSurfRoundTrip : public test::TempDir, public ::testing::WithParamInterface<std::string> {};
+class TSurfRoundTrip : public test::TempDirTest, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(TSurfRoundTrip, WrittenAndReadBackIdentical) {
   const auto path = ringmesh(GetParam());
@@ -115,7 +115,7 @@ INSTANTIATE_TEST_SUITE_P(Models, TSurfRoundTrip,
                          ::testing::Values("modelA1.ml", "modelA2.ml", "modelA4.ml", "modelA5.ml"),
                          [](const auto& model) { return model.param.substr(0, model.param.find('.')); });
 
-class TSurfWriter : public test::TempDir {};
+class TSurfWriter : public test::TempDirTest {};
 
 TEST_F(TSurfWriter, WritesTheGocadKeywords) {
   const auto path = ringmesh("modelA4.ml");
@@ -174,7 +174,7 @@ TEST_F(TSurfWriter, RefusesWhatItCannotWriteAndLeavesNoFile) {
 
 // ----------------------------------------------------------------------------------- builders.model
 
-class ModelBuilder : public test::TempDir {};
+class ModelBuilder : public test::TempDirTest {};
 
 TEST_F(ModelBuilder, OneTsPerSurfaceGivesBackTheModel3d) {
   const auto path = ringmesh("modelA2.ml");
@@ -238,29 +238,21 @@ TEST(ModelBuilderErrors, ListsMustAgreeAndUnitsMatch) {
 
 // ------------------------------------------------------------------------------------------- stages
 
-class GocadStages : public test::TempDir {
- protected:
-  Session session{{default_plugin_dir()}};
-
-  RunResult run(const std::string& yaml) { return test::run_workflow_text(session, yaml, dir_); }
-};
+class GocadStages : public test::WorkflowTest {};
 
 TEST_F(GocadStages, DescribeThemselves) {
-  const auto* reader = session.registry().find("readers.gocad");
-  ASSERT_NE(reader, nullptr);
-  EXPECT_EQ(reader->descriptor.output("model")->type_name, BasinModel::kTypeName);
-  EXPECT_EQ(reader->descriptor.param("path")->type, ParamType::path);
-  ASSERT_NE(reader->descriptor.format(), nullptr);
-  EXPECT_EQ(reader->descriptor.format()->extensions, (std::vector<std::string>{".ts", ".ml"}));
-  EXPECT_EQ(reader->descriptor.format()->identify("x.ml", "GOCAD Model3d 1\n"), Identification::yes);
-  const auto* writer = session.registry().find("writers.tsurf");
-  ASSERT_NE(writer, nullptr);
-  EXPECT_EQ(writer->descriptor.input("model")->type_name, BasinModel::kTypeName);
-  EXPECT_EQ(writer->descriptor.format()->extensions, std::vector<std::string>{".ts"});
-  const auto* builder = session.registry().find("builders.model");
-  ASSERT_NE(builder, nullptr);
-  EXPECT_TRUE(builder->descriptor.input("models")->list);
-  EXPECT_EQ(builder->descriptor.param("roles")->choices, (std::vector<std::string>{"horizon", "fault", "boundary"}));
+  const auto& reader = descriptor_of("readers.gocad");
+  EXPECT_EQ(reader.output("model")->type_name, BasinModel::kTypeName);
+  EXPECT_EQ(reader.param("path")->type, ParamType::path);
+  ASSERT_NE(reader.format(), nullptr);
+  EXPECT_EQ(reader.format()->extensions, (std::vector<std::string>{".ts", ".ml"}));
+  EXPECT_EQ(reader.format()->identify("x.ml", "GOCAD Model3d 1\n"), Identification::yes);
+  const auto& writer = descriptor_of("writers.tsurf");
+  EXPECT_EQ(writer.input("model")->type_name, BasinModel::kTypeName);
+  EXPECT_EQ(writer.format()->extensions, std::vector<std::string>{".ts"});
+  const auto& builder = descriptor_of("builders.model");
+  EXPECT_TRUE(builder.input("models")->list);
+  EXPECT_EQ(builder.param("roles")->choices, (std::vector<std::string>{"horizon", "fault", "boundary"}));
 }
 
 TEST_F(GocadStages, ReadWriteAndBuildInWorkflows) {

@@ -2,6 +2,8 @@
 // What the GOCAD tests compare against: an independent line scan of a GOCAD
 // file (std::istringstream and std::strtod, nothing of the reader), the
 // ringmesh paths, a temporary folder per test.
+#include "temp_dir_test.hpp"
+
 #include <gtest/gtest.h>
 #include <basinmesh/data/basin_model.hpp>
 
@@ -13,8 +15,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace basinmesh::test {
 
@@ -146,20 +146,6 @@ inline Scan scan_gocad(const fs::path& path) {
   }
   return scan;
 }
-
-// A folder of its own for each test, removed afterwards.
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("basinmesh-gocad-" + std::string(info->test_suite_name()) + "-" +
-                                        std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
 
 inline std::vector<std::string> names(const std::vector<Surface>& list) {
   std::vector<std::string> out;

@@ -5,6 +5,10 @@
 #include "grdecl_test_grids.hpp"
 #include "parse_error.hpp"
 
+#include "temp_dir_test.hpp"
+
+#include "expect_identification.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,8 +16,6 @@
 #include <fstream>
 #include <set>
 #include <string>
-
-#include <unistd.h>
 
 namespace basinmesh::grdecl {
 namespace {
@@ -29,21 +31,12 @@ std::string error_of(const std::string& text, const fs::path& name = "deck.grdec
   return "no error";
 }
 
-class GrdeclIncludes : public ::testing::Test {
+class GrdeclIncludes : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("basinmesh-grdecl-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   void write(const fs::path& name, const std::string& text) const {
     fs::create_directories((dir_ / name).parent_path());
     std::ofstream(dir_ / name, std::ios::binary) << text;
   }
-  fs::path dir_;
 };
 
 TEST(GrdeclDeck, CommentsRepeatsAndNumbersSplitAcrossLines) {
@@ -193,12 +186,11 @@ TEST(GrdeclDeck, LimitsBoundMemory) {
 }
 
 TEST(GrdeclIdentify, SignatureAndExtension) {
-  EXPECT_EQ(identify("a.grdecl", "-- comment\n\nSPECGRID\n 1 1 1 /\n"), Identification::yes);
-  EXPECT_EQ(identify("a.inc", "NOECHO\n\nMAPUNITS\n"), Identification::yes);
-  EXPECT_EQ(identify("a.GRDECL", "\x01\x02 garbage"), Identification::unknown);
-  EXPECT_EQ(identify("a.ts", "GOCAD TSurf 1\n"), Identification::no);
-  EXPECT_EQ(identify("a.vtu", "<?xml version=\"1.0\"?>\n"), Identification::no);
-  EXPECT_EQ(identify("a.grdecl", ""), Identification::unknown);
+  test::expect_identification(identify, Identification::yes,
+                              {{"a.grdecl", "-- comment\n\nSPECGRID\n 1 1 1 /\n"}, {"a.inc", "NOECHO\n\nMAPUNITS\n"}});
+  test::expect_identification(identify, Identification::unknown, {{"a.GRDECL", "\x01\x02 garbage"}, {"a.grdecl", ""}});
+  test::expect_identification(identify, Identification::no,
+                              {{"a.ts", "GOCAD TSurf 1\n"}, {"a.vtu", "<?xml version=\"1.0\"?>\n"}});
 }
 
 // ------------------------------------------------------------------------------------------- corpus

@@ -9,7 +9,9 @@
 #include "grdecl_test_grids.hpp"
 #include "grdecl_writer.hpp"
 
-#include "run_workflow.hpp"
+#include "workflow_test.hpp"
+
+#include "temp_dir_test.hpp"
 
 #include <gtest/gtest.h>
 #include <basinmesh/executor.hpp>
@@ -21,8 +23,6 @@
 #include <map>
 #include <set>
 #include <string>
-
-#include <unistd.h>
 
 namespace basinmesh::grdecl {
 namespace {
@@ -311,23 +311,7 @@ void expect_same_mesh(const VolumeMesh& a, const VolumeMesh& b, double xy_tolera
   EXPECT_EQ(a.crs.name, b.crs.name);
 }
 
-class GrdeclFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("basinmesh-grdecl-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  [[nodiscard]] std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
-    return names;
-  }
-  fs::path dir_;
-};
+class GrdeclFiles : public test::TempDirTest {};
 
 TEST_F(GrdeclFiles, WriterRoundTripsPinchedFaultedGrids) {
   for (bool mirror : {false, true}) {
@@ -472,23 +456,17 @@ TEST_F(GrdeclFiles, ReekAndSpe9RoundTripThroughTheWriter) {
 }
 
 // ----------------------------------------------------------------------------------- stages
-class GrdeclStages : public GrdeclFiles {
- protected:
-  Session session{{default_plugin_dir()}};
-  RunResult run(const std::string& yaml) { return test::run_workflow_text(session, yaml, dir_); }
-};
+class GrdeclStages : public test::WorkflowTest {};
 
 TEST_F(GrdeclStages, DescribeThemselves) {
-  const auto* reader = session.registry().find("readers.grdecl");
-  ASSERT_NE(reader, nullptr);
-  EXPECT_EQ(reader->descriptor.output("mesh")->type_name, VolumeMesh::kTypeName);
-  EXPECT_EQ(reader->descriptor.output("model")->type_name, BasinModel::kTypeName);
-  EXPECT_EQ(reader->descriptor.param("path")->type, ParamType::path);
-  EXPECT_EQ(reader->descriptor.param("apply_mapaxes")->type, ParamType::boolean);
-  EXPECT_EQ(reader->descriptor.format()->extensions, std::vector<std::string>{".grdecl"});
-  const auto* writer = session.registry().find("writers.grdecl");
-  ASSERT_NE(writer, nullptr);
-  EXPECT_EQ(writer->descriptor.input("mesh")->type_name, VolumeMesh::kTypeName);
+  const auto& reader = descriptor_of("readers.grdecl");
+  EXPECT_EQ(reader.output("mesh")->type_name, VolumeMesh::kTypeName);
+  EXPECT_EQ(reader.output("model")->type_name, BasinModel::kTypeName);
+  EXPECT_EQ(reader.param("path")->type, ParamType::path);
+  EXPECT_EQ(reader.param("apply_mapaxes")->type, ParamType::boolean);
+  EXPECT_EQ(reader.format()->extensions, std::vector<std::string>{".grdecl"});
+  const auto& writer = descriptor_of("writers.grdecl");
+  EXPECT_EQ(writer.input("mesh")->type_name, VolumeMesh::kTypeName);
 }
 
 TEST_F(GrdeclStages, ReadWriteInAWorkflow) {

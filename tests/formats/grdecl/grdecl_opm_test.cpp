@@ -16,6 +16,8 @@
 #include "grdecl_mesh.hpp"
 #include "grdecl_writer.hpp"
 
+#include "temp_dir_test.hpp"
+
 #include <gtest/gtest.h>
 
 #include <opm/input/eclipse/Deck/Deck.hpp>
@@ -26,8 +28,6 @@
 #include <cmath>
 #include <limits>
 #include <set>
-
-#include <unistd.h>
 
 namespace basinmesh::grdecl {
 namespace {
@@ -110,15 +110,7 @@ void compare(const Deck& ours, const VolumeMesh& mesh, const OpmGrid& opm, doubl
 
 fs::path shared(const std::string& file) { return fs::path(BASINMESH_SHARED_DIR) / "data" / file; }
 
-class GrdeclOpm : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("basinmesh-grdecl-opm-" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class GrdeclOpm : public test::TempDirTest {};
 
 TEST_F(GrdeclOpm, SameCellsAndVolumesOnTheOriginalsAndOnWhatWeWrite) {
   for (const char* file : {"xtgeo/reek_sim.grdecl", "opm/SPE9.GRDECL"}) {

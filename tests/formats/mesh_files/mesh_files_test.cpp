@@ -3,12 +3,13 @@
 // VTK), cubes in OBJ/OFF/PLY/STL written here by hand come back with exact
 // counts and coordinates, and garbage fails with a message naming the file
 // while nothing reaches stderr.
+#include "expect_identification.hpp"
 #include "mesh_expect.hpp"
 #include "mesh_samples.hpp"
-#include "run_workflow.hpp"
 #include "surface_files.hpp"
 #include "vtk_conversion.hpp"
 #include "vtk_readers.hpp"
+#include "workflow_test.hpp"
 
 #include <basinmesh/executor.hpp>
 #include <basinmesh/session.hpp>
@@ -34,9 +35,6 @@ namespace basinmesh {
 namespace {
 
 namespace fs = std::filesystem;
-using test::contents;
-using test::expect_same_mesh;
-using test::write_text;
 
 class MeshFiles : public test::TempDirTest {};
 
@@ -68,7 +66,7 @@ TEST_F(MeshFiles, VtuWrittenByWritersVtuComesBackIdentical) {
   test::CapturedOutput output;
   const auto back = read_vtu(dir_ / "mesh.vtu", {}, &notes);
   EXPECT_EQ(output.finish(), "");
-  expect_same_mesh(back, mesh);
+  test::expect_same_mesh(back, mesh);
   expect_same_crs(back.crs, mesh.crs);
   EXPECT_TRUE(notes.messages.empty()) << notes.messages.front();
   VtuReadOptions no_faces;
@@ -86,7 +84,7 @@ TEST_F(MeshFiles, VtuWrittenByWritersVtuComesBackIdentical) {
 TEST_F(MeshFiles, BigBlocksComeBackIdentical) {
   for (const auto& mesh : {test::hex_block(5, 4, 3), test::tetrahedralize(test::hex_block(3, 3, 2))}) {
     write_vtu(mesh, dir_ / "block.vtu");
-    expect_same_mesh(read_vtu(dir_ / "block.vtu"), mesh);
+    test::expect_same_mesh(read_vtu(dir_ / "block.vtu"), mesh);
   }
 }
 
@@ -107,8 +105,8 @@ TEST_F(MeshFiles, LegacyVtkUnstructuredGrid) {
       test::expect_same_arrays(back.cell_data, mesh.cell_data, "cell data");
       test::expect_same_arrays(back.point_data, mesh.point_data, "point data");
     }
-    EXPECT_EQ(identify_vtu(dir_ / "mesh.vtk", contents(dir_ / "mesh.vtk").substr(0, 200)), Identification::yes);
-    EXPECT_EQ(identify_vtp(dir_ / "mesh.vtk", contents(dir_ / "mesh.vtk").substr(0, 200)), Identification::no);
+    EXPECT_EQ(identify_vtu(dir_ / "mesh.vtk", test::contents(dir_ / "mesh.vtk").substr(0, 200)), Identification::yes);
+    EXPECT_EQ(identify_vtp(dir_ / "mesh.vtk", test::contents(dir_ / "mesh.vtk").substr(0, 200)), Identification::no);
   }
 }
 
@@ -134,7 +132,7 @@ TEST_F(MeshFiles, OtherCellTypesAreRefusedOrSkipped) {
   VtkReadNotes notes;
   const auto mesh = volume_mesh_from(grid, "g", options, &notes);
   EXPECT_EQ(mesh.cell_count(), 4U);
-  expect_same_mesh(mesh, [] {
+  test::expect_same_mesh(mesh, [] {
     auto m = test::mixed_mesh();
     m.face_offsets = {0};
     m.face_connectivity.clear();
@@ -267,8 +265,8 @@ TEST_F(MeshFiles, LegacyVtkPolyData) {
   writer->SetFileTypeToBinary();
   ASSERT_EQ(writer->Write(), 1);
   expect_same_model(read_vtp(dir_ / "model.vtk"), model);
-  EXPECT_EQ(identify_vtp(dir_ / "model.vtk", contents(dir_ / "model.vtk").substr(0, 200)), Identification::yes);
-  EXPECT_EQ(identify_vtu(dir_ / "model.vtk", contents(dir_ / "model.vtk").substr(0, 200)), Identification::no);
+  EXPECT_EQ(identify_vtp(dir_ / "model.vtk", test::contents(dir_ / "model.vtk").substr(0, 200)), Identification::yes);
+  EXPECT_EQ(identify_vtu(dir_ / "model.vtk", test::contents(dir_ / "model.vtk").substr(0, 200)), Identification::no);
 }
 
 TEST_F(MeshFiles, ForeignPolyDataIsOneHorizon) {
@@ -366,7 +364,7 @@ TEST_F(MeshFiles, CubesThroughOpenMesh) {
       {"cube.obj", cube_obj()}, {"cube.off", cube_off()}, {"cube.ply", cube_ply()}, {"cube.stl", cube_stl_ascii()}};
   for (const auto& [name, text] : files) {
     SCOPED_TRACE(name);
-    write_text(dir_ / name, text);
+    test::write_text(dir_ / name, text);
     EXPECT_EQ(identify_surface(dir_ / name, text.substr(0, 100)), Identification::yes);
     SurfaceReadNotes notes;
     test::CapturedOutput output;
@@ -433,7 +431,7 @@ TEST_F(MeshFiles, GarbageFailsNamingTheFile) {
   for (auto& c : noise) c = static_cast<char>(random() & 0xff);
   write_vtu(test::mixed_mesh(), dir_ / "good.vtu");
   write_vtp(sample_model(), dir_ / "good.vtp");
-  const auto good_vtu = contents(dir_ / "good.vtu"), good_vtp = contents(dir_ / "good.vtp");
+  const auto good_vtu = test::contents(dir_ / "good.vtu"), good_vtp = test::contents(dir_ / "good.vtp");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"noise.vtu", noise},
       {"noise.vtp", noise},
@@ -462,7 +460,7 @@ TEST_F(MeshFiles, GarbageFailsNamingTheFile) {
       {"huge.obj", "v 0 0 0\nf 1 2 99999999999\n"}};
   for (const auto& [name, text] : cases) {
     SCOPED_TRACE(name);
-    write_text(dir_ / name, text);
+    test::write_text(dir_ / name, text);
     const auto ext = fs::path(name).extension().string();
     test::CapturedOutput output;
     std::string message;
@@ -516,35 +514,31 @@ TEST_F(MeshFiles, CorpusOfBadFiles) {
       if (message.starts_with(prefix)) message.erase(0, prefix.size());
     }
     EXPECT_EQ(output.finish(), "");
-    EXPECT_EQ(message, test::trimmed(contents(expected_file)));
+    EXPECT_EQ(message, test::trimmed(test::contents(expected_file)));
   }
   EXPECT_GE(cases, 15U);
 }
 
 TEST_F(MeshFiles, Identify) {
-  EXPECT_EQ(identify_vtu("a.vtu", "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">"),
-            Identification::yes);
-  EXPECT_EQ(identify_vtu("a.vtp", "<VTKFile type=\"PolyData\">"), Identification::no);
-  EXPECT_EQ(identify_vtp("a.vtp", "<VTKFile type=\"PolyData\">"), Identification::yes);
-  EXPECT_EQ(identify_vtu("a.vtu", "garbage"), Identification::unknown);
-  EXPECT_EQ(identify_vtp("a.vtk", "garbage"), Identification::no);
-  EXPECT_EQ(identify_vtu("a.msh", "$MeshFormat"), Identification::no);
-  EXPECT_EQ(identify_surface("a.obj", "# x\nv 1 2 3\n"), Identification::yes);
-  EXPECT_EQ(identify_surface("a.off", "COFF\n"), Identification::yes);
-  EXPECT_EQ(identify_surface("a.ply", "ply\n"), Identification::yes);
-  EXPECT_EQ(identify_surface("a.obj", "junk"), Identification::unknown);
-  EXPECT_EQ(identify_surface("a.ts", "v 1 2 3\n"), Identification::no);
+  test::expect_identification(
+      identify_vtu, Identification::yes,
+      {{"a.vtu", "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\">"}});
+  test::expect_identification(identify_vtu, Identification::no,
+                              {{"a.vtp", "<VTKFile type=\"PolyData\">"}, {"a.msh", "$MeshFormat"}});
+  test::expect_identification(identify_vtp, Identification::yes, {{"a.vtp", "<VTKFile type=\"PolyData\">"}});
+  test::expect_identification(identify_vtu, Identification::unknown, {{"a.vtu", "garbage"}});
+  test::expect_identification(identify_vtp, Identification::no, {{"a.vtk", "garbage"}});
+  test::expect_identification(identify_surface, Identification::yes,
+                              {{"a.obj", "# x\nv 1 2 3\n"}, {"a.off", "COFF\n"}, {"a.ply", "ply\n"}});
+  test::expect_identification(identify_surface, Identification::unknown, {{"a.obj", "junk"}});
+  test::expect_identification(identify_surface, Identification::no, {{"a.ts", "v 1 2 3\n"}});
 }
 
 // ------------------------------------------------------------------------------------------- stages
-class MeshFileStages : public MeshFiles {
- protected:
-  Session session{{default_plugin_dir(), fs::path(BASINMESH_TEST_PLUGIN_DIR) / "testing"}};
-  RunResult run(const std::string& yaml) { return test::run_workflow_text(session, yaml, dir_); }
-};
+class MeshFileStages : public test::WorkflowWithTestingPluginsTest {};
 
 TEST_F(MeshFileStages, ReadWriteInAWorkflow) {
-  write_text(dir_ / "cube.obj", cube_obj());
+  test::write_text(dir_ / "cube.obj", cube_obj());
   ASSERT_EQ(run("basinmesh: 1\nstages:\n"
                 "  mesh: { type: testing.mesh, params: { cells: 4 } }\n"
                 "  vtu: { type: writers.vtu, in: { mesh: mesh.mesh }, params: { path: a.vtu } }\n")
@@ -559,7 +553,7 @@ TEST_F(MeshFileStages, ReadWriteInAWorkflow) {
           "  vtp: { type: writers.vtp, in: { model: model.model }, params: { path: cube.vtp } }\n"
           "  back: { type: readers.vtp, params: { path: cube.vtp } }\n");
   ASSERT_EQ(result.status, StageStatus::ok) << result.error;
-  EXPECT_EQ(contents(dir_ / "a.vtu"), contents(dir_ / "b.vtu"));
+  EXPECT_EQ(test::contents(dir_ / "a.vtu"), test::contents(dir_ / "b.vtu"));
   EXPECT_NE(result.stages[0].messages[0].find("20 points, 4 cells"), std::string::npos) << result.stages[0].messages[0];
   std::string all;
   for (const auto& s : result.stages)

@@ -5,9 +5,11 @@ import shutil
 import struct
 import subprocess
 import sys
-import tempfile
 import unittest
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "support"))
+from testing import TempDirTestCase  # noqa: E402
 
 BIN = os.environ["BASINMESH_BIN"]
 SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
@@ -63,12 +65,8 @@ def read_vtp(path):
     return reader.GetOutput()
 
 
-class Convert(unittest.TestCase):
-    def setUp(self):
-        self.tmp = Path(tempfile.mkdtemp(prefix="basinmesh-grids-"))
-
-    def tearDown(self):
-        shutil.rmtree(self.tmp, ignore_errors=True)
+class Convert(TempDirTestCase):
+    tmp_prefix = "grids"
 
     def check_grid(self, source, nx, ny, values, undefined):
         self.assertEqual((nx, ny), (554, 451))

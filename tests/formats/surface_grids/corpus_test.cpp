@@ -56,8 +56,8 @@ TEST(SurfaceGridCorpus, EveryCaseGivesItsExpectedMessage) {
     auto expected_file = file;
     expected_file.replace_extension(file.extension().string() + ".expected");
     ASSERT_TRUE(fs::exists(expected_file)) << "missing " << expected_file;
-    const auto expected = trimmed(test::bytes_of(expected_file));
-    const auto bytes = test::bytes_of(file);
+    const auto expected = trimmed(test::contents(expected_file));
+    const auto bytes = test::contents(file);
     try {
       parse_case(file, bytes);
       ADD_FAILURE() << "no error; expected: " << expected;
@@ -81,7 +81,7 @@ TEST(SurfaceGridCorpus, EveryExpectedFileHasItsCase) {
 
 // Each cut of a valid file is either a valid file or a ParseError: never a crash or another exception.
 TEST(SurfaceGridCorpus, EveryPrefixOfAValidFileFailsCleanly) {
-  const std::string gri = test::bytes_of(test::kSourceDir / "tests" / "corpus" / "irap" / "trailing_bytes.gri");
+  const std::string gri = test::contents(test::kSourceDir / "tests" / "corpus" / "irap" / "trailing_bytes.gri");
   const std::string valid = gri.substr(0, gri.size() - 3);
   ASSERT_NO_THROW((void)parse_irap_binary(valid, "valid.gri"));
   for (std::size_t n = 0; n < valid.size(); ++n) {

@@ -133,7 +133,7 @@ TEST(ReekGrids, FourBinaryGridsMatchAnIndependentScan) {
   SKIP_WITHOUT_SHARED_DATA();
   for (const char* file : kGri) {
     SCOPED_TRACE(file);
-    const auto bytes = test::bytes_of(test::kXtgeoDir / file);
+    const auto bytes = test::contents(test::kXtgeoDir / file);
     const auto scan = scan_gri(bytes);
     ASSERT_EQ(scan.nx, 554);
     ASSERT_EQ(scan.ny, 451);
@@ -225,7 +225,7 @@ TEST(ReekGrids, AsciiTwinGivesTheSameNodesAndPositions) {
 
 TEST(ReekGrids, NonRotatedZmapMatchesAnIndependentParse) {
   SKIP_WITHOUT_SHARED_DATA();
-  const auto text = test::bytes_of(test::kXtgeoDir / "topreek_nonrota.zmap");
+  const auto text = test::contents(test::kXtgeoDir / "topreek_nonrota.zmap");
   const auto z = scan_zmap(text);
   ASSERT_EQ(z.nrow, 209);
   ASSERT_EQ(z.ncol, 205);
@@ -256,7 +256,7 @@ TEST(ReekGrids, NonRotatedZmapMatchesAnIndependentParse) {
 
 TEST(ReekGrids, ZmapExample) {
   SKIP_WITHOUT_SHARED_DATA();
-  const auto text = test::bytes_of(test::kXtgeoDir / "zmap_example.zmap");
+  const auto text = test::contents(test::kXtgeoDir / "zmap_example.zmap");
   const auto z = scan_zmap(text);
   ASSERT_EQ(z.nrow, 5);
   ASSERT_EQ(z.ncol, 4);
@@ -285,7 +285,7 @@ TEST(ReekGrids, RotatedGridAgreesWithTheNonRotatedTwin) {
   SKIP_WITHOUT_SHARED_DATA();
   const auto model = triangulate_grid(read_irap_binary(test::kXtgeoDir / "01_topreek_rota.gri"));
   const auto& mesh = model.horizons[0].mesh;
-  const auto z = scan_zmap(test::bytes_of(test::kXtgeoDir / "topreek_nonrota.zmap"));
+  const auto z = scan_zmap(test::contents(test::kXtgeoDir / "topreek_nonrota.zmap"));
 
   constexpr double kBucket = 100.0;
   double x0 = 1e300, y0 = 1e300;
@@ -368,12 +368,12 @@ double f32_ulp(double v) {
 
 TEST(ReekFaultPolygons, XyzCsvAndZmapHoldTheSameSevenPolygons) {
   SKIP_WITHOUT_SHARED_DATA();
-  const auto xyz_text = test::bytes_of(test::kXtgeoDir / "top_upper_reek_faultpoly.xyz");
+  const auto xyz_text = test::contents(test::kXtgeoDir / "top_upper_reek_faultpoly.xyz");
   const auto count = count_xyz(xyz_text);
   ASSERT_EQ(count.polygons, 7U);
   ASSERT_EQ(count.points, 754U);
   // The CSV, counted here: one row per point and its POLY_ID.
-  std::istringstream csv(test::bytes_of(test::kXtgeoDir / "top_upper_reek_faultpoly.csv"));
+  std::istringstream csv(test::contents(test::kXtgeoDir / "top_upper_reek_faultpoly.csv"));
   std::string line;
   std::getline(csv, line);
   ASSERT_EQ(line.substr(0, 29), "X_UTME,Y_UTMN,Z_TVDSS,POLY_ID");

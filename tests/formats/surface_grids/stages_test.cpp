@@ -1,6 +1,7 @@
 // The stages as users run them: loaded from the build's plugin folder by a
 // Session, identified on the real files' first bytes, run in workflows.
 #include "grid_test_support.hpp"
+#include "workflow_test.hpp"
 
 #include <basinmesh/executor.hpp>
 #include <basinmesh/plugin_loader.hpp>
@@ -19,24 +20,7 @@ namespace fs = std::filesystem;
 const std::vector<std::string> kReaders{"readers.irap_binary",   "readers.irap_ascii",   "readers.zmap",
                                         "readers.zmap_polygons", "readers.polygons_xyz", "readers.polygons_csv"};
 
-class SurfaceGridStages : public ::testing::Test {
- protected:
-  Session session{{default_plugin_dir()}};
-  test::Scratch dir;
-
-  RunResult run(const std::string& yaml) {
-    Diagnostics d;
-    const auto wf = parse_workflow_text(yaml, dir.path() / "wf.yaml", "wf.yaml", d);
-    auto plan = validate(wf, session.registry(), d);
-    if (!plan) throw std::runtime_error(d.to_text());
-    return execute(*plan, {});
-  }
-  [[nodiscard]] std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir.path())) names.insert(e.path().filename().string());
-    return names;
-  }
-};
+class SurfaceGridStages : public test::WorkflowTest {};
 
 TEST_F(SurfaceGridStages, DescribeThemselves) {
   const std::map<std::string, std::vector<std::string>> extensions{
@@ -81,7 +65,7 @@ TEST_F(SurfaceGridStages, IdentifyTellsEveryRealFileApart) {
       {"reek_sim.grdecl", ""},
   };
   for (const auto& [file, reader] : owner) {
-    auto head = test::bytes_of(test::kXtgeoDir / file);
+    auto head = test::contents(test::kXtgeoDir / file);
     head.resize(std::min<std::size_t>(head.size(), 4096));
     for (const auto& id : kReaders) {
       const auto got = session.registry().find(id)->descriptor.format()->identify(test::kXtgeoDir / file, head);
@@ -126,7 +110,7 @@ TEST_F(SurfaceGridStages, CsvPolygonsWrittenAsXyzGiveTheRmsFileBack) {
   ASSERT_EQ(result.status, StageStatus::ok) << result.error;
   EXPECT_NE(result.stages[0].messages[0].find("7 polylines, 754 points"), std::string::npos)
       << result.stages[0].messages[0];
-  EXPECT_EQ(test::bytes_of(dir.path() / "p.xyz"), test::bytes_of(test::kXtgeoDir / "top_upper_reek_faultpoly.xyz"));
+  EXPECT_EQ(test::contents(dir_ / "p.xyz"), test::contents(test::kXtgeoDir / "top_upper_reek_faultpoly.xyz"));
 }
 
 TEST_F(SurfaceGridStages, ABrokenFileFailsTheRunAndWritesNothing) {

@@ -426,14 +426,14 @@ TEST(PolygonsCsv, ColumnsByNameInAnyOrder) {
 }
 
 TEST(PolygonsXyz, WriteThenReadBackAndNothingLeftOnFailure) {
-  test::Scratch dir;
+  test::TempDir dir;
   PolylineSet set;
   set.crs.z_was_depth = true;
   set.lines.push_back({"a", 0, {{460442.178467, 5933082.582123, -1696.099487}, {1, 2, -3}}, false});
   set.lines.push_back({"b", 1, {{10, 20, -30}, {11, 21, -31}}, true});
   const auto path = dir.path() / "p.xyz";
   write_polygons_xyz(set, path);
-  EXPECT_EQ(test::bytes_of(path),
+  EXPECT_EQ(test::contents(path),
             "460442.178467 5933082.582123 1696.099487\n1.000000 2.000000 3.000000\n999.000000 999.000000 "
             "999.000000\n10.000000 20.000000 30.000000\n11.000000 21.000000 31.000000\n10.000000 20.000000 "
             "30.000000\n999.000000 999.000000 999.000000\n");

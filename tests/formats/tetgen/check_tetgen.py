@@ -16,12 +16,15 @@ cube_split.poly), and prints both meshes as JSON. Then, with a parser of its own
   * `basinmesh convert` of a bad corpus case fails with its message and writes
     nothing.
 """
-import json
 import os
 import shutil
 import subprocess
 import sys
 import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "support"))
+from testing import check_convert_refused, report, sample_program, write_samples  # noqa: E402
 
 failures = []
 
@@ -144,32 +147,21 @@ def check_cli(tmp):
         for ext in (".node", ".ele", ".face"):
             if os.path.exists(os.path.join(corpus, case + ext)):
                 shutil.copy(os.path.join(corpus, case + ext), work)
-        out = os.path.join(work, "out.vtu")
-        r = subprocess.run([binary, "convert", os.path.join(work, case + ".ele"), out], capture_output=True,
-                           text=True, timeout=60)
-        expected = open(os.path.join(corpus, case + ".expected")).read().strip()
-        check(r.returncode != 0, f"convert {case}: exit 0")
-        check(expected.split(":", 1)[1] in r.stderr, f"convert {case}: stderr {r.stderr!r}, expected {expected!r}")
-        check(not os.path.exists(out), f"convert {case}: left {out}")
+        check_convert_refused(check, binary, case, os.path.join(work, case + ".ele"), os.path.join(work, "out.vtu"),
+                              os.path.join(corpus, case + ".expected"))
 
 
 def main():
-    sample = os.environ.get("BASINMESH_TETGEN_SAMPLE")
-    if not sample:
-        print("BASINMESH_TETGEN_SAMPLE is not set")
-        return 1
+    sample = sample_program("BASINMESH_TETGEN_SAMPLE")
     if shutil.which("tetgen") is None:
         print("the tetgen executable is not installed")
         return 77
     with tempfile.TemporaryDirectory() as tmp:
-        r = subprocess.run([sample, tmp], capture_output=True, text=True, check=True)
-        meshes = json.loads(r.stdout)
+        meshes = write_samples(sample, tmp)
         check_block(tmp, meshes["block"])
         check_plc(tmp, meshes["cube"])
         check_cli(tmp)
-    for f in failures:
-        print("FAIL:", f)
-    return 1 if failures else 0
+    return report(failures)
 
 
 if __name__ == "__main__":

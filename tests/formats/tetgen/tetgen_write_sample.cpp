@@ -9,12 +9,8 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: tetgen_write_sample DIR\n";
-    return 2;
-  }
-  try {
-    const std::filesystem::path dir = argv[1];
+  return basinmesh::test::run_sample_writer(argc, argv, "tetgen_write_sample", "DIR", 1, 1, [](const auto& args) {
+    const std::filesystem::path dir = args[0];
     auto tets = basinmesh::test::tetrahedralize(basinmesh::test::hex_block(3, 2, 2, 1000.25));
     tets.point_data.push_back({"depth", 1, {}});
     for (std::size_t p = 0; p < tets.point_count(); ++p) tets.point_data[0].values.push_back(-tets.points[3 * p + 2]);
@@ -32,9 +28,5 @@ int main(int argc, char** argv) {
     json.key("cube").raw(basinmesh::test::to_json(surface));
     json.end_object();
     std::cout << json.str() << '\n';
-  } catch (const std::exception& e) {
-    std::cerr << "tetgen_write_sample: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -1,5 +1,7 @@
 #include "vtk_sample.hpp"
 
+#include "mesh_samples.hpp"
+
 namespace basinmesh::test {
 namespace {
 constexpr Vec3 kOrigin{459621.0512345678, 5934843.0123456789, -1685.5923};
@@ -18,45 +20,13 @@ CoordinateSystem sample_crs() {
 }  // namespace
 
 VolumeMesh sample_volume_mesh() {
-  VolumeMesh mesh;
+  // mixed_mesh's cells, points and arrays; its first three faces and their tag names.
+  VolumeMesh mesh = mixed_mesh();
   mesh.crs = sample_crs();
-  const Vec3 local[] = {{0, 0, 0},
-                        {1, 0, 0},
-                        {1, 1, 0},
-                        {0, 1, 0},  // 0-3 hexahedron bottom
-                        {0, 0, 1},
-                        {1, 0, 1},
-                        {1, 1, 1},
-                        {0, 1, 1},  // 4-7 hexahedron top
-                        {2, 0, 0},
-                        {2, 0, 1},                // 8-9 wedge
-                        {0.5, 0.5, 1.5},          // 10 pyramid apex
-                        {-0.5, 1.0 / 3.0, 1.0}};  // 11 tetrahedron tip
-  for (const auto& p : local) mesh.add_point({kOrigin[0] + p[0], kOrigin[1] + p[1], kOrigin[2] + p[2]});
-  mesh.add_cell(CellType::hexahedron, {0, 1, 2, 3, 4, 5, 6, 7});
-  mesh.add_cell(CellType::wedge, {1, 2, 8, 5, 6, 9});  // shares the hexahedron's face 1 2 6 5
-  mesh.add_cell(CellType::pyramid, {4, 5, 6, 7, 10});  // on the hexahedron's top face
-  mesh.add_cell(CellType::tetra, {4, 10, 7, 11});      // shares the pyramid's face 4 7 10
-
-  NamedArray depth{"depth", 1, {}};
-  NamedArray displacement{"displacement", 3, {}};
-  for (std::size_t i = 0; i < mesh.point_count(); ++i) {
-    depth.values.push_back(-mesh.points[3 * i + 2]);
-    displacement.values.insert(displacement.values.end(), {0.1 * static_cast<double>(i), -0.2, 1e-300});
-  }
-  mesh.point_data = {depth, displacement};
-  mesh.cell_data = {
-      {"layer", 1, {1, 1, 2, 2}},
-      {"quality", 1, {1.0, 0.7071067811865476, 0.5, -0.25}},
-      {"centroid", 3, {0.5, 0.5, 0.5, 1.3333333333333333, 0.3333333333333333, 0.5, 0.5, 0.5, 1.2, 0, 0.5, 1}}};
-
-  const std::vector<std::vector<std::int64_t>> faces{{0, 3, 2, 1}, {1, 2, 6, 5}, {4, 11, 7}};
-  for (const auto& f : faces) {
-    mesh.face_connectivity.insert(mesh.face_connectivity.end(), f.begin(), f.end());
-    mesh.face_offsets.push_back(static_cast<std::int64_t>(mesh.face_connectivity.size()));
-  }
-  mesh.face_tag = {0, 1, 2};
-  mesh.face_tag_names = {"H1", "F1", "boundary"};
+  mesh.face_offsets.resize(4);
+  mesh.face_connectivity.resize(static_cast<std::size_t>(mesh.face_offsets.back()));
+  mesh.face_tag.resize(3);
+  mesh.face_tag_names.resize(3);
   return mesh;
 }
 

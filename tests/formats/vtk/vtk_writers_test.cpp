@@ -3,7 +3,9 @@
 #include "vtk_conversion.hpp"
 #include "vtk_sample.hpp"
 
-#include "run_workflow.hpp"
+#include "workflow_test.hpp"
+
+#include "temp_dir_test.hpp"
 
 #include <gtest/gtest.h>
 #include <basinmesh/executor.hpp>
@@ -32,32 +34,12 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 namespace basinmesh {
 namespace {
 
 namespace fs = std::filesystem;
 
-class VtkWriters : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ =
-        fs::temp_directory_path() / ("basinmesh-vtk-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  [[nodiscard]] std::set<std::string> files() const {
-    std::set<std::string> names;
-    for (const auto& entry : fs::directory_iterator(dir_)) names.insert(entry.path().filename().string());
-    return names;
-  }
-
-  fs::path dir_;
-};
+class VtkWriters : public test::TempDirTest {};
 
 std::string contents(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -411,25 +393,18 @@ TEST_F(VtkWriters, VtpRejectsATagOnAMissingSurface) {
 // ------------------------------------------------------------------------------------------- stages
 // The stages as users run them: loaded from the build's plugin folder, in a workflow.
 
-class VtkWriterStages : public VtkWriters {
- protected:
-  Session session{{default_plugin_dir(), std::filesystem::path(BASINMESH_TEST_PLUGIN_DIR) / "testing"}};
-
-  RunResult run(const std::string& yaml) { return test::run_workflow_text(session, yaml, dir_); }
-};
+class VtkWriterStages : public test::WorkflowWithTestingPluginsTest {};
 
 TEST_F(VtkWriterStages, DescribeThemselves) {
-  const auto* vtp = session.registry().find("writers.vtp");
-  ASSERT_NE(vtp, nullptr);
-  EXPECT_EQ(vtp->descriptor.input("model")->type_name, BasinModel::kTypeName);
-  EXPECT_TRUE(vtp->descriptor.outputs().empty());
-  EXPECT_EQ(vtp->descriptor.param("path")->type, ParamType::path);
-  EXPECT_EQ(vtp->descriptor.format()->extensions, std::vector<std::string>{".vtp"});
-  const auto* vtu = session.registry().find("writers.vtu");
-  ASSERT_NE(vtu, nullptr);
-  EXPECT_EQ(vtu->descriptor.input("mesh")->type_name, VolumeMesh::kTypeName);
-  EXPECT_EQ(vtu->descriptor.format()->name, "VTK XML UnstructuredGrid");
-  EXPECT_EQ(vtu->descriptor.format()->extensions, std::vector<std::string>{".vtu"});
+  const auto& vtp = descriptor_of("writers.vtp");
+  EXPECT_EQ(vtp.input("model")->type_name, BasinModel::kTypeName);
+  EXPECT_TRUE(vtp.outputs().empty());
+  EXPECT_EQ(vtp.param("path")->type, ParamType::path);
+  EXPECT_EQ(vtp.format()->extensions, std::vector<std::string>{".vtp"});
+  const auto& vtu = descriptor_of("writers.vtu");
+  EXPECT_EQ(vtu.input("mesh")->type_name, VolumeMesh::kTypeName);
+  EXPECT_EQ(vtu.format()->name, "VTK XML UnstructuredGrid");
+  EXPECT_EQ(vtu.format()->extensions, std::vector<std::string>{".vtu"});
 }
 
 TEST_F(VtkWriterStages, WriteAndReportInAWorkflow) {
