@@ -125,237 +125,297 @@ void write_data(TextOutput& out, bool in_binary, const char* section, const Name
   out.text("$End").text(section).put('\n');
 }
 
-}  // namespace
-
-MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& path, const MshWriteOptions& options) {
-  check_volume_mesh(mesh);
-  const std::size_t points = mesh.point_count(), cells = mesh.cell_count(), faces = face_count(mesh);
-
-  // Volume entities: one per distinct layer value (ascending), or one for all cells.
-  const NamedArray* layer = mesh.find_cell_data("layer");
-  if (layer && layer->components != 1)
-    invalid("cell array 'layer' has " + std::to_string(layer->components) + " components");
-  std::vector<double> layers;
-  if (layer) {
-    for (std::size_t c = 0; c < cells; ++c)
-      if (!std::isfinite(layer->values[c]))
-        invalid("cell " + std::to_string(c) + " has the layer " + shortest(layer->values[c]));
-    layers = layer->values;
-    std::sort(layers.begin(), layers.end());
-    layers.erase(std::unique(layers.begin(), layers.end()), layers.end());
-  }
-  std::size_t volumes = cells == 0 ? 0 : (layer ? layers.size() : 1);
+// Where every cell, face and node goes in the file: the entities, their groups and boxes, the blocks.
+struct Layout {
+  const NamedArray* layer = nullptr;  // the cell array that names the volume entities
+  std::vector<double> layers;         // its distinct values, ascending
   std::vector<std::string> volume_names;
-  for (double v : layers) volume_names.push_back("layer_" + shortest(v));
-  if (cells > 0 && !layer) volume_names.emplace_back("volume");
+  std::size_t volumes = 0, tags = 0, surfaces = 0, groups = 0;
+  std::vector<char> used;  // per face tag, then the untagged faces: has faces
+  std::vector<Box> volume_box, surface_box;
+  std::vector<Block> blocks;  // volume blocks, then surface blocks
 
-  // Surface entities: tag t is entity t + 1; untagged faces go to one entity without a group.
-  const std::size_t tags = mesh.face_tag_names.size();
-  std::vector<char> used(tags + 1, 0);
-  for (std::size_t f = 0; f < faces; ++f) {
+  [[nodiscard]] std::size_t cell_entity(std::size_t c) const {
+    if (!layer) return 0;
+    return static_cast<std::size_t>(std::lower_bound(layers.begin(), layers.end(), layer->values[c]) - layers.begin());
+  }
+  [[nodiscard]] std::size_t face_entity(const VolumeMesh& mesh, std::size_t f) const {
+    return mesh.face_tag[f] < 0 ? tags : static_cast<std::size_t>(mesh.face_tag[f]);
+  }
+};
+
+// Volume entities: one per distinct layer value (ascending), or one for all cells.
+void plan_volumes(const VolumeMesh& mesh, Layout& l) {
+  const std::size_t cells = mesh.cell_count();
+  l.layer = mesh.find_cell_data("layer");
+  if (l.layer && l.layer->components != 1)
+    invalid("cell array 'layer' has " + std::to_string(l.layer->components) + " components");
+  if (l.layer) {
+    for (std::size_t c = 0; c < cells; ++c)
+      if (!std::isfinite(l.layer->values[c]))
+        invalid("cell " + std::to_string(c) + " has the layer " + shortest(l.layer->values[c]));
+    l.layers = l.layer->values;
+    std::sort(l.layers.begin(), l.layers.end());
+    l.layers.erase(std::unique(l.layers.begin(), l.layers.end()), l.layers.end());
+  }
+  l.volumes = cells == 0 ? 0 : (l.layer ? l.layers.size() : 1);
+  for (double v : l.layers) l.volume_names.push_back("layer_" + shortest(v));
+  if (cells > 0 && !l.layer) l.volume_names.emplace_back("volume");
+}
+
+// Surface entities: tag t is entity t + 1; untagged faces go to one entity without a group.
+void plan_surfaces(const VolumeMesh& mesh, Layout& l) {
+  l.tags = mesh.face_tag_names.size();
+  l.used.assign(l.tags + 1, 0);
+  for (std::size_t f = 0, faces = face_count(mesh); f < faces; ++f) {
     const auto n = mesh.face_offsets[f + 1] - mesh.face_offsets[f];
     if (n != 3 && n != 4)
       invalid("face " + std::to_string(f) + " has " + std::to_string(n) +
               " nodes; MSH surfaces hold triangles and quadrangles");
-    used[mesh.face_tag[f] < 0 ? tags : static_cast<std::size_t>(mesh.face_tag[f])] = 1;
+    l.used[l.face_entity(mesh, f)] = 1;
   }
   for (const auto& name : mesh.face_tag_names) {
     (void)quoted(name, "face tag name");
-    if (name == kUntaggedFaces && used[tags])
+    if (name == kUntaggedFaces && l.used[l.tags])
       invalid("the face tag name '" + name + "' is what MSH files call the faces without a tag");
   }
-  for (const auto& a : mesh.point_data) (void)quoted(a.name, "array name");
-  for (const auto& a : mesh.cell_data) (void)quoted(a.name, "array name");
-  const bool no_entity = volumes == 0 && std::find(used.begin(), used.end(), 1) == used.end();
-  if (no_entity && points > 0) volumes = 1;  // nodes need an entity to live in
+  for (char u : l.used) l.surfaces += u != 0 ? 1 : 0;
+}
 
-  const auto cell_entity = [&](std::size_t c) -> std::size_t {
-    if (!layer) return 0;
-    return static_cast<std::size_t>(std::lower_bound(layers.begin(), layers.end(), layer->values[c]) - layers.begin());
-  };
-  std::vector<Box> volume_box(volumes), surface_box(tags + 1);
+// The entities' boxes and the element blocks.
+void plan_blocks(const VolumeMesh& mesh, Layout& l) {
+  const std::size_t points = mesh.point_count(), cells = mesh.cell_count(), faces = face_count(mesh);
+  const bool no_entity = l.volumes == 0 && l.surfaces == 0;
+  if (no_entity && points > 0) l.volumes = 1;  // nodes need an entity to live in
+  l.volume_box.assign(l.volumes, Box{});
+  l.surface_box.assign(l.tags + 1, Box{});
   for (std::size_t c = 0; c < cells; ++c) {
-    auto& box = volume_box[cell_entity(c)];
+    auto& box = l.volume_box[l.cell_entity(c)];
     for (auto i = mesh.offsets[c]; i < mesh.offsets[c + 1]; ++i)
       box.add(&mesh.points[static_cast<std::size_t>(mesh.connectivity[static_cast<std::size_t>(i)]) * 3]);
   }
   for (std::size_t f = 0; f < faces; ++f) {
-    auto& box = surface_box[mesh.face_tag[f] < 0 ? tags : static_cast<std::size_t>(mesh.face_tag[f])];
+    auto& box = l.surface_box[l.face_entity(mesh, f)];
     for (auto i = mesh.face_offsets[f]; i < mesh.face_offsets[f + 1]; ++i)
       box.add(&mesh.points[static_cast<std::size_t>(mesh.face_connectivity[static_cast<std::size_t>(i)]) * 3]);
   }
   if (no_entity && points > 0)
-    for (std::size_t p = 0; p < points; ++p) volume_box[0].add(&mesh.points[p * 3]);
-
-  auto blocks = group(cells, std::max<std::size_t>(volumes, 1) * 4, 3, [&](std::size_t c) {
+    for (std::size_t p = 0; p < points; ++p) l.volume_box[0].add(&mesh.points[p * 3]);
+  l.blocks = group(cells, std::max<std::size_t>(l.volumes, 1) * 4, 3, [&](std::size_t c) {
     const int type = msh::gmsh_type(static_cast<CellType>(mesh.cell_types[c]));
-    const std::size_t entity = cell_entity(c);
+    const std::size_t entity = l.cell_entity(c);
     return std::tuple{entity * 4 + static_cast<std::size_t>(type_rank(type)), static_cast<int>(entity + 1), type};
   });
-  auto surface_blocks = group(faces, (tags + 1) * 2, 2, [&](std::size_t f) {
-    const std::size_t entity = mesh.face_tag[f] < 0 ? tags : static_cast<std::size_t>(mesh.face_tag[f]);
+  auto surface_blocks = group(faces, (l.tags + 1) * 2, 2, [&](std::size_t f) {
+    const std::size_t entity = l.face_entity(mesh, f);
     const bool quad = mesh.face_offsets[f + 1] - mesh.face_offsets[f] == 4;
     return std::tuple{entity * 2 + (quad ? 1 : 0), static_cast<int>(entity + 1),
                       quad ? msh::kQuadrangle : msh::kTriangle};
   });
-  blocks.insert(blocks.end(), std::make_move_iterator(surface_blocks.begin()),
-                std::make_move_iterator(surface_blocks.end()));
+  l.blocks.insert(l.blocks.end(), std::make_move_iterator(surface_blocks.begin()),
+                  std::make_move_iterator(surface_blocks.end()));
+  l.groups = l.volume_names.size() + l.tags + (l.used[l.tags] ? 1 : 0);
+}
 
-  AtomicFile file(path);
-  TextOutput out(file.temporary(), path);
-  const bool bin = options.binary;
-  if (bin) {
-    out.text("$MeshFormat\n4.1 1 8\n");
-    small(out, 1);
-    out.text("\n$EndMeshFormat\n");
-  } else {
-    out.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+Layout plan(const VolumeMesh& mesh) {
+  Layout l;
+  plan_volumes(mesh, l);
+  plan_surfaces(mesh, l);
+  for (const auto& a : mesh.point_data) (void)quoted(a.name, "array name");
+  for (const auto& a : mesh.cell_data) (void)quoted(a.name, "array name");
+  plan_blocks(mesh, l);
+  return l;
+}
+
+// The sections of one file, in order, ASCII or binary.
+class MshSections {
+ public:
+  MshSections(TextOutput& out, const VolumeMesh& mesh, const Layout& layout, bool binary)
+      : out_(out), mesh_(mesh), l_(layout), bin_(binary) {}
+
+  void header() {
+    if (bin_) {
+      out_.text("$MeshFormat\n4.1 1 8\n");
+      small(out_, 1);
+      out_.text("\n$EndMeshFormat\n");
+    } else {
+      out_.text("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n");
+    }
   }
 
-  const std::size_t groups = volume_names.size() + tags + (used[tags] ? 1 : 0);
-  if (groups > 0) {
-    out.text("$PhysicalNames\n").integer(static_cast<std::int64_t>(groups)).put('\n');
-    for (std::size_t v = 0; v < volume_names.size(); ++v)
-      out.text("3 ").integer(static_cast<std::int64_t>(v + 1)).put(' ').text(quoted(volume_names[v], "")).put('\n');
-    for (std::size_t t = 0; t < tags; ++t)
-      out.text("2 ")
+  void physical_names() {
+    if (l_.groups == 0) return;
+    out_.text("$PhysicalNames\n").integer(static_cast<std::int64_t>(l_.groups)).put('\n');
+    for (std::size_t v = 0; v < l_.volume_names.size(); ++v)
+      out_.text("3 ").integer(static_cast<std::int64_t>(v + 1)).put(' ').text(quoted(l_.volume_names[v], "")).put('\n');
+    for (std::size_t t = 0; t < l_.tags; ++t)
+      out_.text("2 ")
           .integer(static_cast<std::int64_t>(t + 1))
           .put(' ')
-          .text(quoted(mesh.face_tag_names[t], ""))
+          .text(quoted(mesh_.face_tag_names[t], ""))
           .put('\n');
-    if (used[tags])
-      out.text("2 ").integer(static_cast<std::int64_t>(tags + 1)).text(" \"").text(kUntaggedFaces).text("\"\n");
-    out.text("$EndPhysicalNames\n");
+    if (l_.used[l_.tags])
+      out_.text("2 ").integer(static_cast<std::int64_t>(l_.tags + 1)).text(" \"").text(kUntaggedFaces).text("\"\n");
+    out_.text("$EndPhysicalNames\n");
   }
 
-  std::size_t surfaces = 0;
-  for (char u : used) surfaces += u != 0 ? 1 : 0;
-  // An entity: tag, bounding box, its physical group (tag `group`, none when 0), no bounding entities.
-  const auto entity = [&](std::size_t tag, const Box& box, std::size_t group) {
-    if (bin) {
-      small(out, static_cast<std::int64_t>(tag));
-      box.write(out, true);
-      size(out, group > 0 ? 1 : 0);
-      if (group > 0) small(out, static_cast<std::int64_t>(group));
-      size(out, 0);
-      return;
+  void entities() {
+    out_.text("$Entities\n");
+    if (bin_) {
+      for (std::size_t c : {std::size_t{0}, std::size_t{0}, l_.surfaces, l_.volumes}) size(out_, c);
+    } else {
+      out_.text("0 0 ").integer(static_cast<std::int64_t>(l_.surfaces)).put(' ');
+      out_.integer(static_cast<std::int64_t>(l_.volumes)).put('\n');
     }
-    out.integer(static_cast<std::int64_t>(tag));
-    box.write(out, false);
-    if (group > 0)
-      out.text(" 1 ").integer(static_cast<std::int64_t>(group)).text(" 0\n");
-    else
-      out.text(" 0 0\n");
-  };
-  out.text("$Entities\n");
-  if (bin) {
-    for (std::size_t c : {std::size_t{0}, std::size_t{0}, surfaces, volumes}) size(out, c);
-  } else {
-    out.text("0 0 ").integer(static_cast<std::int64_t>(surfaces)).put(' ');
-    out.integer(static_cast<std::int64_t>(volumes)).put('\n');
+    for (std::size_t t = 0; t <= l_.tags; ++t)
+      if (l_.used[t]) entity(t + 1, l_.surface_box[t], t + 1);
+    for (std::size_t v = 0; v < l_.volumes; ++v)
+      entity(v + 1, l_.volume_box[v], v < l_.volume_names.size() ? v + 1 : 0);
+    out_.text(bin_ ? "\n$EndEntities\n" : "$EndEntities\n");
   }
-  for (std::size_t t = 0; t <= tags; ++t)
-    if (used[t]) entity(t + 1, surface_box[t], t + 1);
-  for (std::size_t v = 0; v < volumes; ++v) entity(v + 1, volume_box[v], v < volume_names.size() ? v + 1 : 0);
-  out.text(bin ? "\n$EndEntities\n" : "$EndEntities\n");
 
   // Every node in one block of the first entity; node tag = point index + 1.
-  out.text("$Nodes\n");
-  const int node_dim = volumes > 0 ? 3 : 2;
-  const auto node_entity = volumes > 0 ? 1 : std::find(used.begin(), used.end(), 1) - used.begin() + 1;
-  if (bin) {
-    const std::size_t first = points > 0 ? 1 : 0;
-    for (std::size_t c : {first, points, first, points}) size(out, c);
-    if (points > 0) {
-      small(out, node_dim);
-      small(out, node_entity);
-      small(out, 0);
-      size(out, points);
-      for (std::size_t p = 1; p <= points; ++p) size(out, p);
-      out.bytes(mesh.points.data(), mesh.points.size() * sizeof(double));
+  void nodes() {
+    const std::size_t points = mesh_.point_count();
+    out_.text("$Nodes\n");
+    const int node_dim = l_.volumes > 0 ? 3 : 2;
+    const auto node_entity = l_.volumes > 0 ? 1 : std::find(l_.used.begin(), l_.used.end(), 1) - l_.used.begin() + 1;
+    if (bin_) {
+      const std::size_t first = points > 0 ? 1 : 0;
+      for (std::size_t c : {first, points, first, points}) size(out_, c);
+      if (points > 0) {
+        small(out_, node_dim);
+        small(out_, node_entity);
+        small(out_, 0);
+        size(out_, points);
+        for (std::size_t p = 1; p <= points; ++p) size(out_, p);
+        out_.bytes(mesh_.points.data(), mesh_.points.size() * sizeof(double));
+      }
+      out_.put('\n');
+    } else if (points == 0) {
+      out_.text("0 0 0 0\n");
+    } else {
+      const auto n = static_cast<std::int64_t>(points);
+      out_.text("1 ").integer(n).text(" 1 ").integer(n).put('\n');
+      out_.integer(node_dim).put(' ').integer(node_entity).text(" 0 ").integer(n).put('\n');
+      for (std::int64_t p = 1; p <= n; ++p) out_.integer(p).put('\n');
+      for (std::size_t p = 0; p < points; ++p)
+        out_.real(mesh_.points[3 * p])
+            .put(' ')
+            .real(mesh_.points[3 * p + 1])
+            .put(' ')
+            .real(mesh_.points[3 * p + 2])
+            .put('\n');
     }
-    out.put('\n');
-  } else if (points == 0) {
-    out.text("0 0 0 0\n");
-  } else {
-    const auto n = static_cast<std::int64_t>(points);
-    out.text("1 ").integer(n).text(" 1 ").integer(n).put('\n');
-    out.integer(node_dim).put(' ').integer(node_entity).text(" 0 ").integer(n).put('\n');
-    for (std::int64_t p = 1; p <= n; ++p) out.integer(p).put('\n');
-    for (std::size_t p = 0; p < points; ++p)
-      out.real(mesh.points[3 * p])
-          .put(' ')
-          .real(mesh.points[3 * p + 1])
-          .put(' ')
-          .real(mesh.points[3 * p + 2])
-          .put('\n');
+    out_.text("$EndNodes\n");
   }
-  out.text("$EndNodes\n");
 
   // Element tag = cell index + 1, then cells + face index + 1: reading sorts by tag back into mesh order.
-  out.text("$Elements\n");
-  const auto total = static_cast<std::int64_t>(cells + faces);
-  if (bin) {
-    for (std::int64_t c : {static_cast<std::int64_t>(blocks.size()), total, std::int64_t{total > 0 ? 1 : 0}, total})
-      size(out, static_cast<std::size_t>(c));
-    for (const auto& b : blocks) {
-      small(out, b.dim);
-      small(out, b.entity);
-      small(out, b.type);
-      size(out, b.members.size());
-      for (auto m : b.members) {
-        if (b.dim == 3) {
-          const auto c = static_cast<std::size_t>(m);
-          const auto type = static_cast<CellType>(mesh.cell_types[c]);
-          const auto* nodes = &mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c])];
-          size(out, c + 1);
-          for (int i = 0, n = basinmesh::node_count(type); i < n; ++i)
-            size(out, static_cast<std::size_t>(nodes[msh::vtk_node(type, i)] + 1));
-        } else {
-          const auto f = static_cast<std::size_t>(m);
-          size(out, cells + f + 1);
-          for (auto i = mesh.face_offsets[f]; i < mesh.face_offsets[f + 1]; ++i)
-            size(out, static_cast<std::size_t>(mesh.face_connectivity[static_cast<std::size_t>(i)] + 1));
-        }
-      }
-    }
-    out.put('\n');
-  } else {
-    out.integer(static_cast<std::int64_t>(blocks.size())).put(' ').integer(total).put(' ');
-    out.integer(total > 0 ? 1 : 0).put(' ').integer(total).put('\n');
-  }
-  for (const auto& b : std::span<const Block>(blocks.data(), bin ? 0 : blocks.size())) {
-    out.integer(b.dim).put(' ').integer(b.entity).put(' ').integer(b.type).put(' ');
-    out.integer(static_cast<std::int64_t>(b.members.size())).put('\n');
-    if (b.dim == 3) {
-      for (auto c : b.members) {
-        const auto type = static_cast<CellType>(mesh.cell_types[static_cast<std::size_t>(c)]);
-        const auto* nodes = &mesh.connectivity[static_cast<std::size_t>(mesh.offsets[static_cast<std::size_t>(c)])];
-        out.integer(c + 1);
-        for (int i = 0, n = basinmesh::node_count(type); i < n; ++i)
-          out.put(' ').integer(nodes[msh::vtk_node(type, i)] + 1);
-        out.put('\n');
-      }
+  void elements() {
+    const std::size_t cells = mesh_.cell_count();
+    out_.text("$Elements\n");
+    const auto total = static_cast<std::int64_t>(cells + face_count(mesh_));
+    if (bin_) {
+      for (std::int64_t c :
+           {static_cast<std::int64_t>(l_.blocks.size()), total, std::int64_t{total > 0 ? 1 : 0}, total})
+        size(out_, static_cast<std::size_t>(c));
     } else {
-      for (auto f : b.members) {
-        out.integer(static_cast<std::int64_t>(cells) + f + 1);
-        for (auto i = mesh.face_offsets[static_cast<std::size_t>(f)];
-             i < mesh.face_offsets[static_cast<std::size_t>(f) + 1]; ++i)
-          out.put(' ').integer(mesh.face_connectivity[static_cast<std::size_t>(i)] + 1);
-        out.put('\n');
+      out_.integer(static_cast<std::int64_t>(l_.blocks.size())).put(' ').integer(total).put(' ');
+      out_.integer(total > 0 ? 1 : 0).put(' ').integer(total).put('\n');
+    }
+    for (const auto& b : l_.blocks) block(b);
+    if (bin_) out_.put('\n');
+    out_.text("$EndElements\n");
+  }
+
+  void data(bool with_data) {
+    if (!with_data) return;
+    const std::size_t points = mesh_.point_count(), cells = mesh_.cell_count();
+    if (points > 0)
+      for (const auto& a : mesh_.point_data) write_data(out_, bin_, "NodeData", a, points);
+    for (const auto& a : mesh_.cell_data)
+      if (&a != l_.layer && cells > 0) write_data(out_, bin_, "ElementData", a, cells, face_count(mesh_));
+  }
+
+ private:
+  // An entity: tag, bounding box, its physical group (tag `group`, none when 0), no bounding entities.
+  void entity(std::size_t tag, const Box& box, std::size_t group) {
+    if (bin_) {
+      small(out_, static_cast<std::int64_t>(tag));
+      box.write(out_, true);
+      size(out_, group > 0 ? 1 : 0);
+      if (group > 0) small(out_, static_cast<std::int64_t>(group));
+      size(out_, 0);
+      return;
+    }
+    out_.integer(static_cast<std::int64_t>(tag));
+    box.write(out_, false);
+    if (group > 0)
+      out_.text(" 1 ").integer(static_cast<std::int64_t>(group)).text(" 0\n");
+    else
+      out_.text(" 0 0\n");
+  }
+
+  // One element block: its header, then per element its tag and its node tags (Gmsh's order).
+  void block(const Block& b) {
+    const std::size_t cells = mesh_.cell_count();
+    if (bin_) {
+      small(out_, b.dim);
+      small(out_, b.entity);
+      small(out_, b.type);
+      size(out_, b.members.size());
+    } else {
+      out_.integer(b.dim).put(' ').integer(b.entity).put(' ').integer(b.type).put(' ');
+      out_.integer(static_cast<std::int64_t>(b.members.size())).put('\n');
+    }
+    for (auto m : b.members) {
+      const auto i = static_cast<std::size_t>(m);
+      if (b.dim == 3) {
+        const auto type = static_cast<CellType>(mesh_.cell_types[i]);
+        const auto* nodes = &mesh_.connectivity[static_cast<std::size_t>(mesh_.offsets[i])];
+        element(i + 1, basinmesh::node_count(type), [&](int k) { return nodes[msh::vtk_node(type, k)]; });
+      } else {
+        const auto* nodes = &mesh_.face_connectivity[static_cast<std::size_t>(mesh_.face_offsets[i])];
+        element(cells + i + 1, static_cast<int>(mesh_.face_offsets[i + 1] - mesh_.face_offsets[i]),
+                [&](int k) { return nodes[k]; });
       }
     }
   }
-  out.text("$EndElements\n");
 
-  if (options.data) {
-    if (points > 0)
-      for (const auto& a : mesh.point_data) write_data(out, bin, "NodeData", a, points);
-    for (const auto& a : mesh.cell_data)
-      if (&a != layer && cells > 0) write_data(out, bin, "ElementData", a, cells, faces);
+  template <class Node>
+  void element(std::size_t tag, int count, const Node& node) {
+    if (bin_) {
+      size(out_, tag);
+      for (int k = 0; k < count; ++k) size(out_, static_cast<std::size_t>(node(k) + 1));
+      return;
+    }
+    out_.integer(static_cast<std::int64_t>(tag));
+    for (int k = 0; k < count; ++k) out_.put(' ').integer(node(k) + 1);
+    out_.put('\n');
   }
+
+  TextOutput& out_;
+  const VolumeMesh& mesh_;
+  const Layout& l_;
+  bool bin_;
+};
+
+}  // namespace
+
+MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& path, const MshWriteOptions& options) {
+  check_volume_mesh(mesh);
+  const Layout layout = plan(mesh);
+  AtomicFile file(path);
+  TextOutput out(file.temporary(), path);
+  MshSections sections(out, mesh, layout, options.binary);
+  sections.header();
+  sections.physical_names();
+  sections.entities();
+  sections.nodes();
+  sections.elements();
+  sections.data(options.data);
   out.close();
-  MshWriteSummary summary{volumes, surfaces, groups, out.written()};
+  MshWriteSummary summary{layout.volumes, layout.surfaces, layout.groups, out.written()};
   file.commit();
   return summary;
 }

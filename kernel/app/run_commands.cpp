@@ -6,6 +6,7 @@
 
 #include <basinmesh/atomic_file.hpp>
 #include <basinmesh/data/basin_model.hpp>
+#include <basinmesh/data/volume_mesh.hpp>
 #include <basinmesh/executor.hpp>
 #include <basinmesh/json_writer.hpp>
 #include <basinmesh/session.hpp>
@@ -210,6 +211,28 @@ int validate_command(const Args& args) {
   return plan ? kOk : kUsage;
 }
 
+// The writer of `ext` (lower case, with its dot) whose input takes `type_name`; `writable` gains every
+// extension such writers take.
+const Registry::Entry* writer_for(const Session& session, const std::string& type_name, const std::string& ext,
+                                  std::vector<std::string>& writable) {
+  const Registry::Entry* writer = nullptr;
+  for (const auto* e : session.registry().entries()) {
+    const auto* f = e->descriptor.format();
+    if (!f || e->descriptor.kind() != "writers" || e->descriptor.inputs().empty() ||
+        e->descriptor.inputs().front().type_name != type_name)
+      continue;
+    writable.insert(writable.end(), f->extensions.begin(), f->extensions.end());
+    if (!writer && std::find(f->extensions.begin(), f->extensions.end(), ext) != f->extensions.end()) writer = e;
+  }
+  return writer;
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
 int convert_command(const Args& args) {
   auto options = run_options("convert options");
   options.add_options()("in", po::value<std::string>()->required(), "input file")(
@@ -224,24 +247,16 @@ int convert_command(const Args& args) {
   print_skipped(session);
   const auto* reader = pick_reader(session, in, "", "convert");
   if (!reader) return kRunFailed;
-  std::string ext = out.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = lower_extension(out);
   // The writer of OUT's extension that takes one of the reader's outputs (GRDECL gives a mesh and a model).
   const Registry::Entry* writer = nullptr;
   const PortSpec* produced = nullptr;
   std::vector<std::string> writable;
-  for (const auto* e : session.registry().entries()) {
-    const auto* f = e->descriptor.format();
-    if (!f || e->descriptor.kind() != "writers" || e->descriptor.inputs().empty()) continue;
-    for (const auto& o : reader->descriptor.outputs()) {
-      if (e->descriptor.inputs().front().type_name != o.type_name) continue;
-      for (const auto& x : f->extensions) writable.push_back(x);
-      if (!writer && std::find(f->extensions.begin(), f->extensions.end(), ext) != f->extensions.end()) {
-        writer = e;
-        produced = &o;
-      }
+  for (const auto& o : reader->descriptor.outputs())
+    if (const auto* w = writer_for(session, o.type_name, ext, writable); w && !writer) {
+      writer = w;
+      produced = &o;
     }
-  }
   if (!writer) {
     const auto list = join(writable, ", ");
     std::cerr << "basinmesh convert: no writer takes what " << reader->descriptor.id() << " reads and writes '" << ext
@@ -283,9 +298,22 @@ int mesh_command(const Args& args) {
   const std::filesystem::path in = std::filesystem::absolute(parsed.vars["in"].as<std::string>());
   const auto* reader = pick_reader(session, in, BasinModel::kTypeName, "mesh");
   if (!reader) return kRunFailed;
+  // OUT's extension picks the mesh writer (.vtu, .msh, .node, .grdecl, ...).
+  std::vector<std::string> writable;
+  const std::string ext = lower_extension(parsed.vars["out"].as<std::string>());
+  const auto* writer = writer_for(session, std::string(VolumeMesh::kTypeName), ext, writable);
+  if (!writer) {
+    std::cerr << "basinmesh mesh: no writer of volume meshes writes '" << ext
+              << "' (a mesh can be written as: " << join(writable, ", ") << ")\n";
+    return kUsage;
+  }
   Diagnostics diags;
   Workflow wf = parse_workflow(cgm, diags);
   if (auto* read = wf.find("read")) read->type = reader->descriptor.id();
+  if (auto* write = wf.find("write")) {
+    write->type = writer->descriptor.id();
+    for (auto& input : write->inputs) input.port = writer->descriptor.inputs().front().name;
+  }
   auto edits = edits_of(parsed.vars);
   edits.sets.insert(edits.sets.begin(), {"read.path=" + yaml_quote(in.string()),
                                          "write.path=" + yaml_quote(parsed.vars["out"].as<std::string>())});

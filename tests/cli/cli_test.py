@@ -240,6 +240,21 @@ class Command(TempDirTestCase):
         self.assertIn(f"basinmesh mesh: no reader of a basin model recognises {notes}", r.stderr)
         self.assertFalse((self.tmp / "notes.vtu").exists())
 
+    def test_mesh_picks_the_writer_of_its_output(self):
+        sample = str(SOURCE / "share" / "models" / "sample-basin.ts")
+        out = self.tmp / "sample.msh"
+        r = run("mesh", sample, str(out), "--set", "grid.cells=[30,20]")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("write (writers.msh) ok", r.stderr)
+        self.assertTrue(out.read_text().startswith("$MeshFormat\n4.1 0 8\n"))
+        # An extension no mesh writer takes: refused before anything runs, nothing written.
+        r = run("mesh", sample, str(self.tmp / "sample.xyz"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("basinmesh mesh: no writer of volume meshes writes '.xyz' (a mesh can be written as: ", r.stderr)
+        self.assertIn(".msh", r.stderr)
+        self.assertIn(".vtu", r.stderr)
+        self.assertEqual(sorted(p.name for p in self.tmp.iterdir()), ["sample.msh"])
+
 
 if __name__ == "__main__":
     result = unittest.main(exit=False, verbosity=2).result
