@@ -20,6 +20,12 @@ class ModelBuilder final : public Stage {
   void run(RunContext& ctx) override;
 };
 
+enum class UntaggedBorders : std::uint8_t { error, keep };
+const EnumChoices<UntaggedBorders>& untagged_border_choices() {
+  static const EnumChoices<UntaggedBorders> choices{{"error", UntaggedBorders::error}, {"keep", UntaggedBorders::keep}};
+  return choices;
+}
+
 StageDescriptor gocad_reader_descriptor() {
   return FileReader::descriptor(
              "readers.gocad", "A GOCAD TSurf (.ts) or Model3d (.ml) file as a basin model, z up",
@@ -40,17 +46,17 @@ StageDescriptor gocad_reader_descriptor() {
       .param<double>("contact_tolerance", gocad::kContactTolerance,
                      "how far a border edge may stand off the surface it lies on, times its length")
       .range(0.0, 0.5)
-      .param<std::string>("untagged_borders", "error",
-                          "a model with boundary surfaces whose horizon has a border edge on no surface: error "
-                          "(the place is named), or keep (a partial model)")
-      .choices({"error", "keep"});
+      .choice_param("untagged_borders", untagged_border_choices(), UntaggedBorders::error,
+                    "a model with boundary surfaces whose horizon has a border edge on no surface: error "
+                    "(the place is named), or keep (a partial model)");
 }
 
 std::string gocad_reader_read(RunContext& ctx, const std::filesystem::path& path) {
   gocad::GocadReadReport report;
   const double contact_tolerance = ctx.params().real("contact_tolerance");
   auto model = gocad::read_gocad(path, &report, contact_tolerance);
-  if (ctx.params().string("untagged_borders") == "error") gocad::check_contacts(model, report, path, contact_tolerance);
+  if (ctx.params().choice("untagged_borders", untagged_border_choices()) == UntaggedBorders::error)
+    gocad::check_contacts(model, report, path, contact_tolerance);
   ctx.check_cancelled();
   for (const auto& w : report.warnings) ctx.warn(w);
   auto summary = gocad::describe_read(model, report);

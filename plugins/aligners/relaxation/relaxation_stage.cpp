@@ -7,6 +7,11 @@
 
 namespace basinmesh::alignment {
 
+const EnumChoices<StepRule>& step_rules() {
+  static const EnumChoices<StepRule> rules{{"constant", StepRule::constant}, {"dichotomy", StepRule::dichotomy}};
+  return rules;
+}
+
 class RelaxationAligner final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -22,10 +27,9 @@ class RelaxationAligner final : public Stage {
             "interior.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, border columns aligned")
-        .param<std::string>("step_rule", "constant",
-                            "constant: the paper's fixed q; dichotomy: the variable step its conclusion proposes "
-                            "(per column the whole way, halved until the column's spread shrinks)")
-        .choices({"constant", "dichotomy"})
+        .choice_param("step_rule", step_rules(), StepRule::constant,
+                      "constant: the paper's fixed q; dichotomy: the variable step its conclusion proposes "
+                      "(per column the whole way, halved until the column's spread shrinks)")
         .param<double>("step", 0.5, "q: the fraction of the way to the column's mean taken per iteration (constant)")
         .range(0.01, 1)
         .param<double>("tolerance", 1e-3, "stop when no node moves more than this fraction of a cell")
@@ -36,7 +40,7 @@ class RelaxationAligner final : public Stage {
 
   void run(RunContext& ctx) override {
     AlignSettings settings;
-    settings.rule = ctx.params().string("step_rule") == "dichotomy" ? StepRule::dichotomy : StepRule::constant;
+    settings.rule = ctx.params().choice("step_rule", step_rules());
     settings.step = ctx.params().real("step");
     settings.tolerance = ctx.params().real("tolerance");
     settings.max_iterations = static_cast<int>(ctx.params().integer("max_iterations"));

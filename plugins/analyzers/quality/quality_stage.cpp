@@ -8,6 +8,12 @@
 
 namespace basinmesh::quality {
 
+enum class BelowFloor : std::uint8_t { report, refuse };
+const EnumChoices<BelowFloor>& below_floor_choices() {
+  static const EnumChoices<BelowFloor> choices{{"report", BelowFloor::report}, {"refuse", BelowFloor::refuse}};
+  return choices;
+}
+
 class QualityAnalyzer final : public Stage {
   static constexpr std::size_t kNamed = 5;  // the worst cells under the floor named in the log
 
@@ -38,10 +44,9 @@ class QualityAnalyzer final : public Stage {
         .range(-1, 1)
         .param<double>("hexahedron_floor", 0.3, "the same for hexahedra (the higher of the two applies)")
         .range(-1, 1)
-        .param<std::string>("below_floor", "report",
-                            "report: warn, naming the worst cells; refuse: the stage fails naming them, so that "
-                            "nothing downstream (the writer) runs")
-        .choices({"report", "refuse"})
+        .choice_param("below_floor", below_floor_choices(), BelowFloor::report,
+                      "report: warn, naming the worst cells; refuse: the stage fails naming them, so that "
+                      "nothing downstream (the writer) runs")
         .optional_input<VolumeMesh>("mesh", "a volume mesh")
         .optional_input<GridStack>("grids", "grids mapped to 3D")
         .output<QualityReport>("report", "every metric, per element and summarised")
@@ -69,7 +74,8 @@ class QualityAnalyzer final : public Stage {
           counts += (counts.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(to_string(type));
         std::string message = std::to_string(under.below) + " cells under the quality floor (" + counts +
                               "); the worst: " + floor_message(*mesh, under.worst.front(), floor);
-        if (ctx.params().string("below_floor") == "refuse") throw std::invalid_argument(message + "; nothing written");
+        if (ctx.params().choice("below_floor", below_floor_choices()) == BelowFloor::refuse)
+          throw std::invalid_argument(message + "; nothing written");
         ctx.warn(message);
         for (std::size_t w = 1; w < under.worst.size(); ++w)
           ctx.warn("under the floor: " + floor_message(*mesh, under.worst[w], floor));

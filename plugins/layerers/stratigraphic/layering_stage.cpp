@@ -9,6 +9,14 @@
 
 namespace basinmesh::layering {
 
+const EnumChoices<LayerStyle>& styles() {
+  static const EnumChoices<LayerStyle> choices{{"proportional", LayerStyle::proportional},
+                                               {"follow_top", LayerStyle::follow_top},
+                                               {"follow_base", LayerStyle::follow_base},
+                                               {"thickness", LayerStyle::thickness}};
+  return choices;
+}
+
 class StratigraphicLayering final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -30,27 +38,22 @@ class StratigraphicLayering final : public Stage {
                                           "cells per layer: one count for every layer, or one per layer")
         .items(1, 10000)
         .range(1, 10000)
-        .param<std::string>("style", "proportional",
-                            "proportional, follow_top, follow_base, or thickness (a target cell thickness)")
-        .choices({"proportional", "follow_top", "follow_base", "thickness"})
+        .choice_param("style", styles(), LayerStyle::proportional,
+                      "proportional, follow_top, follow_base, or thickness (a target cell thickness)")
         .param<double>("thickness", 0.0, "the target cell thickness (style thickness), or the followed cells' one")
         .unit("m")
         .range(0, 1e6);
   }
 
   void configure(const Params& params, ConfigureContext& ctx) override {
-    if (params.string("style") == "thickness" && params.real("thickness") <= 0)
+    if (params.choice("style", styles()) == LayerStyle::thickness && params.real("thickness") <= 0)
       ctx.error("thickness", "style thickness needs a target cell thickness above 0", "thickness: 10  # m");
   }
 
   void run(RunContext& ctx) override {
-    static const std::map<std::string, LayerStyle> styles{{"proportional", LayerStyle::proportional},
-                                                          {"follow_top", LayerStyle::follow_top},
-                                                          {"follow_base", LayerStyle::follow_base},
-                                                          {"thickness", LayerStyle::thickness}};
     LayeringSettings settings;
     settings.cells = ctx.params().integers("cells");
-    settings.style = styles.at(ctx.params().string("style"));
+    settings.style = ctx.params().choice("style", styles());
     settings.thickness = ctx.params().real("thickness");
     GridStack grids = *ctx.in<GridStack>("grids");
     grids.layer_cells = layer_cells(grids, settings);

@@ -5,6 +5,13 @@
 
 namespace basinmesh::matching {
 
+enum class Placement : std::uint8_t { automatic, shared, per_horizon };
+const EnumChoices<Placement>& placements() {
+  static const EnumChoices<Placement> choices{
+      {"auto", Placement::automatic}, {"shared", Placement::shared}, {"per_horizon", Placement::per_horizon}};
+  return choices;
+}
+
 class NearestMatcher final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -26,10 +33,9 @@ class NearestMatcher final : public Stage {
             "shared chains fold a quad: modelA5's f3, whose junction with f1 moves 3 km), then per_horizon.")
         .input<GridStack>("grids", "grids in the unfolded plane")
         .output<GridStack>("grids", "the same grids, fault paths matched by grid nodes")
-        .param<std::string>("placement", "auto",
-                            "one chain per fault for the whole stack, one per horizon, or auto: shared where it "
-                            "can be followed, else per_horizon")
-        .choices({"auto", "shared", "per_horizon"})
+        .choice_param("placement", placements(), Placement::automatic,
+                      "one chain per fault for the whole stack, one per horizon, or auto: shared where it "
+                      "can be followed, else per_horizon")
         .param<double>("max_angle", 160.0, "largest quad angle a move may make (the smallest is 180 minus it)")
         .range(100, 179)
         .unit("deg")
@@ -42,8 +48,8 @@ class NearestMatcher final : public Stage {
 
   void run(RunContext& ctx) override {
     MatchSettings settings;
-    const std::string placement = ctx.params().string("placement");
-    settings.shared = placement != "per_horizon";
+    const Placement placement = ctx.params().choice("placement", placements());
+    settings.shared = placement != Placement::per_horizon;
     settings.max_angle = ctx.params().real("max_angle");
     settings.max_refinements = static_cast<std::uint32_t>(ctx.params().integer("max_refinements"));
     settings.threads = ctx.threads();
@@ -53,7 +59,7 @@ class NearestMatcher final : public Stage {
       try {
         return match_fault_paths(in, settings, report);
       } catch (const SharedChainsFold& fold) {
-        if (placement != "auto") throw;
+        if (placement != Placement::automatic) throw;
         ctx.info(std::string("placement auto: ") + fold.what() + "; each horizon is matched on its own");
         settings.shared = false;
         report = {};

@@ -8,6 +8,19 @@
 
 namespace basinmesh::optimization {
 
+enum class Corners : std::uint8_t { each, quad };
+const EnumChoices<Corners>& corner_choices() {
+  static const EnumChoices<Corners> choices{{"each", Corners::each}, {"quad", Corners::quad}};
+  return choices;
+}
+
+enum class Neighbours : std::uint8_t { automatic, fixed, free };
+const EnumChoices<Neighbours>& neighbour_choices() {
+  static const EnumChoices<Neighbours> choices{
+      {"auto", Neighbours::automatic}, {"fixed", Neighbours::fixed}, {"free", Neighbours::free}};
+  return choices;
+}
+
 class OrthogonalityOptimizer final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -48,23 +61,21 @@ class OrthogonalityOptimizer final : public Stage {
         .range(0.5, 8)
         .param<double>("epsilon", 1e-3, "of the corners' F: where the smoothed |x| turns quadratic (a cosine)")
         .range(0, 1)
-        .param<std::string>("corners", "each",
-                            "each: the sum of every corner's F(cos^2); quad: the sum over the quads of F of their "
-                            "four corners' cos^2 summed, a smoothed norm per quad that its worst corner (what "
-                            "orthogonality measures) follows")
-        .choices({"each", "quad"})
+        .choice_param("corners", corner_choices(), Corners::each,
+                      "each: the sum of every corner's F(cos^2); quad: the sum over the quads of F of their "
+                      "four corners' cos^2 summed, a smoothed norm per quad that its worst corner (what "
+                      "orthogonality measures) follows")
         .param<double>("tilt_epsilon", 0.015,
                        "of the columns' F: where the smoothed |x| turns quadratic (a tangent; 0.015 is 0.86 degrees): "
                        "above it F follows the tilt itself, whose mean the guard keeps from rising (the 95th "
                        "percentile it bounds directly); squares below it spread the straightening")
         .range(0, 1)
-        .param<std::string>("fault_neighbours", "auto",
-                            "the nodes beside a fault path: free (they straighten the quads a matched node bent), "
-                            "fixed, or auto: free where the faults' walls move between horizons (placement "
-                            "per_horizon, whose cut cells the objective checks), fixed where they do not (placement "
-                            "shared: the assembler cuts the cells beside a fault path in ways the objective does not "
-                            "see, so a move there could invert one: the assembler would then refuse the mesh)")
-        .choices({"auto", "fixed", "free"})
+        .choice_param("fault_neighbours", neighbour_choices(), Neighbours::automatic,
+                      "the nodes beside a fault path: free (they straighten the quads a matched node bent), "
+                      "fixed, or auto: free where the faults' walls move between horizons (placement "
+                      "per_horizon, whose cut cells the objective checks), fixed where they do not (placement "
+                      "shared: the assembler cuts the cells beside a fault path in ways the objective does not "
+                      "see, so a move there could invert one: the assembler would then refuse the mesh)")
         .param<double>("threshold", 1.0,
                        "quads whose orthogonality (worst corner, 1 - |θ - 90°|/90°) is below this are straightened")
         .range(0, 1)
@@ -97,10 +108,11 @@ class OrthogonalityOptimizer final : public Stage {
     settings.exponent = p.real("exponent");
     settings.epsilon = p.real("epsilon");
     settings.tilt_epsilon = p.real("tilt_epsilon");
-    settings.per_quad = p.string("corners") == "quad";
-    const std::string neighbours = p.string("fault_neighbours");
+    settings.per_quad = p.choice("corners", corner_choices()) == Corners::quad;
+    const Neighbours neighbours = p.choice("fault_neighbours", neighbour_choices());
     const auto& in = *ctx.in<GridStack>("grids");
-    settings.free_fault_neighbours = neighbours == "free" || (neighbours == "auto" && fault_walls_move(in));
+    settings.free_fault_neighbours =
+        neighbours == Neighbours::free || (neighbours == Neighbours::automatic && fault_walls_move(in));
     settings.threshold = p.real("threshold");
     settings.tilt_threshold = p.real("tilt_threshold");
     settings.reach = static_cast<int>(p.integer("reach"));

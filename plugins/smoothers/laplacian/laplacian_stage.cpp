@@ -7,6 +7,27 @@
 
 namespace basinmesh::smoothing {
 
+const EnumChoices<Weights>& weight_choices() {
+  static const EnumChoices<Weights> choices{
+      {"uniform", Weights::uniform}, {"cotangent", Weights::cotangent}, {"mean_value", Weights::mean_value}};
+  return choices;
+}
+
+const EnumChoices<Solver>& solver_choices() {
+  static const EnumChoices<Solver> choices{{"direct", Solver::direct},
+                                           {"gauss_seidel", Solver::gauss_seidel},
+                                           {"conjugate_gradient", Solver::conjugate_gradient},
+                                           {"multigrid", Solver::multigrid},
+                                           {"eigen_ldlt", Solver::eigen_ldlt}};
+  return choices;
+}
+
+enum class Neighbours : std::uint8_t { fixed, free };
+const EnumChoices<Neighbours>& neighbour_choices() {
+  static const EnumChoices<Neighbours> choices{{"fixed", Neighbours::fixed}, {"free", Neighbours::free}};
+  return choices;
+}
+
 class LaplacianSmoother final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -30,18 +51,15 @@ class LaplacianSmoother final : public Stage {
             "9-point stencil, BiCGSTAB for mean_value; the fastest). Horizons are smoothed in parallel.")
         .input<GridStack>("grids", "grids mapped to 3D")
         .output<GridStack>("grids", "the same grids, interiors smoothed")
-        .param<std::string>("weights", "cotangent", "edge weights")
-        .choices({"uniform", "cotangent", "mean_value"})
-        .param<std::string>("solver", "multigrid",
-                            "linear solver (multigrid: the fastest, deterministic by construction; it falls back to "
-                            "direct on a horizon where it does not converge)")
-        .choices({"direct", "gauss_seidel", "conjugate_gradient", "multigrid", "eigen_ldlt"})
+        .choice_param("weights", weight_choices(), Weights::cotangent, "edge weights")
+        .choice_param("solver", solver_choices(), Solver::multigrid,
+                      "linear solver (multigrid: the fastest, deterministic by construction; it falls back to "
+                      "direct on a horizon where it does not converge)")
         .param<bool>("clamp_negative", true, "set negative cotangent weights to 0")
         .param<bool>("both_diagonals", true, "average each quad's two triangulations")
-        .param<std::string>("fault_neighbours", "fixed",
-                            "the nodes beside a fault path: fixed (safe: the cut cells keep their inner corners) or "
-                            "free (smoothed too; on modelA2 the worst hexahedron goes from 0.038 to 0.059)")
-        .choices({"fixed", "free"})
+        .choice_param("fault_neighbours", neighbour_choices(), Neighbours::fixed,
+                      "the nodes beside a fault path: fixed (safe: the cut cells keep their inner corners) or "
+                      "free (smoothed too; on modelA2 the worst hexahedron goes from 0.038 to 0.059)")
         .param<double>("tolerance", 1e-8, "relative residual the iterative solvers reach")
         .range(1e-14, 1e-1)
         .param<std::int64_t>("max_sweeps", 100000, "Gauss-Seidel sweeps at most")
@@ -51,19 +69,11 @@ class LaplacianSmoother final : public Stage {
   void run(RunContext& ctx) override {
     const auto& p = ctx.params();
     SmoothSettings settings;
-    const std::string weights = p.string("weights");
-    settings.weights = weights == "uniform"     ? Weights::uniform
-                       : weights == "cotangent" ? Weights::cotangent
-                                                : Weights::mean_value;
-    const std::string solver = p.string("solver");
-    settings.solver = solver == "direct"               ? Solver::direct
-                      : solver == "gauss_seidel"       ? Solver::gauss_seidel
-                      : solver == "conjugate_gradient" ? Solver::conjugate_gradient
-                      : solver == "multigrid"          ? Solver::multigrid
-                                                       : Solver::eigen_ldlt;
+    settings.weights = p.choice("weights", weight_choices());
+    settings.solver = p.choice("solver", solver_choices());
     settings.clamp_negative = p.boolean("clamp_negative");
     settings.both_diagonals = p.boolean("both_diagonals");
-    settings.free_fault_neighbours = p.string("fault_neighbours") == "free";
+    settings.free_fault_neighbours = p.choice("fault_neighbours", neighbour_choices()) == Neighbours::free;
     settings.tolerance = p.real("tolerance");
     settings.max_sweeps = static_cast<int>(p.integer("max_sweeps"));
     settings.threads = ctx.threads();
@@ -71,8 +81,8 @@ class LaplacianSmoother final : public Stage {
     auto grids = smooth_laplacian(*ctx.in<GridStack>("grids"), settings, report);
     char residual[32];
     std::snprintf(residual, sizeof residual, "%.3g", report.residual);
-    ctx.info(std::to_string(report.moved) + " nodes smoothed (" + weights + ", " + solver + ", " +
-             std::to_string(report.iterations) + " iterations, relative residual " + residual +
+    ctx.info(std::to_string(report.moved) + " nodes smoothed (" + p.string("weights") + ", " + p.string("solver") +
+             ", " + std::to_string(report.iterations) + " iterations, relative residual " + residual +
              (report.fallbacks ? ", " + std::to_string(report.fallbacks) + " horizons solved directly instead" : "") +
              "), " + std::to_string(report.negative_weights) + " negative weights" +
              (settings.clamp_negative ? " clamped" : " kept") + ", " + std::to_string(report.backtracks) +

@@ -7,6 +7,12 @@
 
 namespace basinmesh::unfolding {
 
+enum class FaultPaths : std::uint8_t { shared, own };
+const EnumChoices<FaultPaths>& fault_path_choices() {
+  static const EnumChoices<FaultPaths> choices{{"shared", FaultPaths::shared}, {"own", FaultPaths::own}};
+  return choices;
+}
+
 class HarmonicUnfolder final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -25,15 +31,15 @@ class HarmonicUnfolder final : public Stage {
             "inside a horizon are sewn from their tip, a fault that ends on another to it; holes are refused.")
         .input<BasinModel>("model", "horizons with every border edge tagged with its fault or boundary")
         .output<UnfoldedModel>("model", "every horizon in 2D, with its fault paths and its border")
-        .param<std::string>("fault_paths", "own", "where each horizon's fault traces go in the unfolded plane")
-        .choices({"shared", "own"});
+        .choice_param("fault_paths", fault_path_choices(), FaultPaths::own,
+                      "where each horizon's fault traces go in the unfolded plane");
   }
 
   void run(RunContext& ctx) override {
     const auto start = std::chrono::steady_clock::now();
     HarmonicSettings settings;
     settings.threads = ctx.threads();
-    settings.shared_fault_paths = ctx.params().string("fault_paths") == "shared";
+    settings.shared_fault_paths = ctx.params().choice("fault_paths", fault_path_choices()) == FaultPaths::shared;
     const auto model = ctx.in<BasinModel>("model");
     auto unfolded = unfold_harmonic(model, settings, [&](double f) {
       ctx.check_cancelled();
