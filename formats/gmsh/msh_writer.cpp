@@ -180,6 +180,7 @@ void plan_surfaces(const VolumeMesh& mesh, Layout& l) {
       invalid("the face tag name '" + name + "' is what MSH files call the faces without a tag");
   }
   for (char u : l.used) l.surfaces += u != 0 ? 1 : 0;
+  l.groups = l.volume_names.size() + l.tags + (l.used[l.tags] ? 1 : 0);
 }
 
 // The entities' boxes and the element blocks.
@@ -214,7 +215,6 @@ void plan_blocks(const VolumeMesh& mesh, Layout& l) {
   });
   l.blocks.insert(l.blocks.end(), std::make_move_iterator(surface_blocks.begin()),
                   std::make_move_iterator(surface_blocks.end()));
-  l.groups = l.volume_names.size() + l.tags + (l.used[l.tags] ? 1 : 0);
 }
 
 Layout plan(const VolumeMesh& mesh) {
@@ -328,8 +328,7 @@ class MshSections {
     out_.text("$EndElements\n");
   }
 
-  void data(bool with_data) {
-    if (!with_data) return;
+  void data() {
     const std::size_t points = mesh_.point_count(), cells = mesh_.cell_count();
     if (points > 0)
       for (const auto& a : mesh_.point_data) write_data(out_, bin_, "NodeData", a, points);
@@ -413,7 +412,7 @@ MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& p
   sections.entities();
   sections.nodes();
   sections.elements();
-  sections.data(options.data);
+  if (options.data) sections.data();
   out.close();
   MshWriteSummary summary{layout.volumes, layout.surfaces, layout.groups, out.written()};
   file.commit();

@@ -1,4 +1,5 @@
 // writers.quality: a quality report as JSON (every summary with its histogram) or CSV (a row per metric).
+#include <basinmesh/atomic_file.hpp>
 #include <basinmesh/data/quality_report.hpp>
 #include <basinmesh/file_stages.hpp>
 #include <basinmesh/plugin.hpp>
@@ -20,7 +21,7 @@ std::string quality_writer_write(RunContext& ctx, const std::filesystem::path& p
   const std::string ext = path.extension().string();
   if (ext != ".json" && ext != ".csv")
     throw std::invalid_argument(path.string() + ": expected a .json or .csv extension, found '" + ext + "'");
-  FileWriter::write_text(path, ext == ".json" ? report->to_json() : report->to_csv());
+  AtomicFile::write(path, ext == ".json" ? report->to_json() : report->to_csv());
   return std::to_string(report->metrics.size()) + " metrics";
 }
 

@@ -130,6 +130,13 @@ int run_parsed_workflow(const Workflow& wf, Diagnostics& diags, const po::variab
 
 // The reader that recognises IN and has an output of type `type` (any output when empty): one that says
 // "yes" wins over one that says "unknown" but knows the extension. Null, and said why, when none does.
+// A path's extension in lower case, with its dot.
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
 const Registry::Entry* pick_reader(const Session& session, const std::filesystem::path& in, std::string_view type,
                                    const std::string& command) {
   std::string head(4096, '\0');
@@ -142,8 +149,7 @@ const Registry::Entry* pick_reader(const Session& session, const std::filesystem
     f.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(f.gcount()));
   }
-  std::string in_ext = in.extension().string();
-  std::transform(in_ext.begin(), in_ext.end(), in_ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string in_ext = lower_extension(in);
   const Registry::Entry* reader = nullptr;
   Identification best = Identification::no;
   for (const auto* e : session.registry().entries()) {
@@ -225,12 +231,6 @@ const Registry::Entry* writer_for(const Session& session, const std::string& typ
     if (!writer && std::find(f->extensions.begin(), f->extensions.end(), ext) != f->extensions.end()) writer = e;
   }
   return writer;
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
 }
 
 int convert_command(const Args& args) {

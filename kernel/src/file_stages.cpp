@@ -1,4 +1,3 @@
-#include <basinmesh/atomic_file.hpp>
 #include <basinmesh/file_stages.hpp>
 
 namespace basinmesh {
@@ -46,7 +45,5 @@ void FileWriter::run(RunContext& ctx) {
   ctx.progress(1.0);
   ctx.info("wrote " + shown_path(path) + ": " + summary);
 }
-
-void FileWriter::write_text(const std::filesystem::path& path, std::string_view text) { AtomicFile::write(path, text); }
 
 }  // namespace basinmesh

@@ -1,6 +1,7 @@
 // The kernel's stage plumbing for the file formats: FileReader and FileWriter
 // (path, cancellation, progress, the read/wrote line), CellCounts, join and
 // enum choice parameters.
+#include <basinmesh/atomic_file.hpp>
 #include <basinmesh/data/volume_mesh.hpp>
 #include <basinmesh/file_stages.hpp>
 #include <basinmesh/strings.hpp>
@@ -72,7 +73,7 @@ class Writer final : public FileWriter {
 
  protected:
   std::string write(RunContext&, const std::filesystem::path& path) override {
-    write_text(path, "one line\n");
+    AtomicFile::write(path, "one line\n");
     return "1 line";
   }
   std::string shown_path(const std::filesystem::path& path) const override { return path.stem().string() + ".*"; }

@@ -40,11 +40,10 @@ class BASINMESH_API FileWriter : public FileStage {
                                     FormatSpec format);
   // Checks cancellation, write(), progress 1, "wrote PATH: <summary>".
   void run(RunContext& ctx) final;
-  // `text` as the whole of `path`, through a temporary.
-  static void write_text(const std::filesystem::path& path, std::string_view text);
 
  protected:
-  // Writes `path` through AtomicFile (a failure leaves no partial file) and returns the summary.
+  // Writes `path` through AtomicFile (a failure leaves no partial file; AtomicFile::write for a whole
+  // text) and returns the summary.
   virtual std::string write(RunContext& ctx, const std::filesystem::path& path) = 0;
 };
 

@@ -577,7 +577,8 @@ class FaultMatching {
         unfolded_(*grids.unfolded),
         model_(*grids.model),
         nh_(grids.horizons.size()),
-        out_(grids) {}
+        out_(grids),
+        scratch_(nh_) {}
 
   GridStack run() {
     if (!settings_.shared) {
@@ -668,7 +669,6 @@ class FaultMatching {
   // Fault f's chain, matched on a scratch copy of its reference horizon.
   void match_reference_chain(std::int32_t f, const SharedReferences& references) {
     const std::size_t h = references.horizon.at(f);
-    if (scratch_.empty()) scratch_.resize(nh_);
     if (scratch_[h].uv.empty()) scratch_[h] = grids_.horizons[h];
     HorizonMatcher matcher(out_, scratch_[h], settings_, report_, h, where(h), &wish_);
     const auto host = references.ends_on.find(f);
