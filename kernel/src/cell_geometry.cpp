@@ -27,7 +27,7 @@ Vec3 minus(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2
 double det(const Vec3& a, const Vec3& b, const Vec3& c) {
   return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
-double norm(const Vec3& a) { return std::hypot(a[0], a[1], a[2]); }
+double squared_norm(const Vec3& a) { return a[0] * a[0] + a[1] * a[1] + a[2] * a[2]; }
 
 template <std::size_t N>
 double min_corner(const std::array<Triple, N>& corners, std::span<const Vec3> p) {
@@ -36,28 +36,39 @@ double min_corner(const std::array<Triple, N>& corners, std::span<const Vec3> p)
     const Vec3 a = minus(p[t[1]], p[t[0]]);
     const Vec3 b = minus(p[t[2]], p[t[0]]);
     const Vec3 c = minus(p[t[3]], p[t[0]]);
-    const double lengths = norm(a) * norm(b) * norm(c);
+    // One square root for the three edge lengths: every cell of a mesh passes here.
+    const double lengths = std::sqrt(squared_norm(a) * squared_norm(b) * squared_norm(c));
     worst = std::min(worst, lengths > 0 ? det(a, b, c) / lengths : 0.0);
   }
   return worst;
 }
 
-// Trilinear map of the unit cube onto the hexahedron: det J at (r, s, t).
-double hex_det(std::span<const Vec3> p, double r, double s, double t) {
-  Vec3 dr{}, ds{}, dt{};
-  const std::array<std::array<int, 3>, 8> sign{
-      {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}}};
-  for (int k = 0; k < 8; ++k) {
-    const double a = 0.5 * (1 + sign[k][0] * (2 * r - 1));
-    const double b = 0.5 * (1 + sign[k][1] * (2 * s - 1));
-    const double c = 0.5 * (1 + sign[k][2] * (2 * t - 1));
-    for (int d = 0; d < 3; ++d) {
-      dr[d] += sign[k][0] * b * c * p[k][d];
-      ds[d] += sign[k][1] * a * c * p[k][d];
-      dt[d] += sign[k][2] * a * b * p[k][d];
-    }
+// The volume of the trilinear hexahedron: x(r, s, t) = p0 + a r + b s + c t + d rs + e rt + f st + g rst
+// over the unit cube, whose det J the 2 x 2 x 2 Gauss rule integrates exactly (degree 2 in each variable).
+double hex_volume(std::span<const Vec3> p, double g0, double g1) {
+  Vec3 a{}, b{}, c{}, d{}, e{}, f{}, g{};
+  for (int k = 0; k < 3; ++k) {
+    a[k] = p[1][k] - p[0][k];
+    b[k] = p[3][k] - p[0][k];
+    c[k] = p[4][k] - p[0][k];
+    d[k] = p[0][k] - p[1][k] + p[2][k] - p[3][k];
+    e[k] = p[0][k] - p[1][k] - p[4][k] + p[5][k];
+    f[k] = p[0][k] - p[3][k] - p[4][k] + p[7][k];
+    g[k] = -p[0][k] + p[1][k] - p[2][k] + p[3][k] + p[4][k] - p[5][k] + p[6][k] - p[7][k];
   }
-  return det(dr, ds, dt);
+  double v = 0;
+  for (const double r : {g0, g1})
+    for (const double s : {g0, g1})
+      for (const double t : {g0, g1}) {
+        Vec3 dr{}, ds{}, dt{};
+        for (int k = 0; k < 3; ++k) {
+          dr[k] = a[k] + d[k] * s + e[k] * t + g[k] * s * t;
+          ds[k] = b[k] + d[k] * r + f[k] * t + g[k] * r * t;
+          dt[k] = c[k] + e[k] * r + f[k] * s + g[k] * r * s;
+        }
+        v += det(dr, ds, dt);
+      }
+  return v / 8.0;
 }
 
 // Wedge as triangle (r, s) x segment t, VTK order: det J at (r, s, t).
@@ -92,13 +103,8 @@ double cell_volume(CellType type, std::span<const Vec3> p) {
   const double g0 = 0.5 - 0.5 / std::sqrt(3.0);
   const double g1 = 0.5 + 0.5 / std::sqrt(3.0);
   switch (type) {
-    case CellType::hexahedron: {
-      double v = 0;
-      for (const double r : {g0, g1})
-        for (const double s : {g0, g1})
-          for (const double t : {g0, g1}) v += hex_det(p, r, s, t);
-      return v / 8.0;
-    }
+    case CellType::hexahedron:
+      return hex_volume(p, g0, g1);
     case CellType::wedge: {
       double v = 0;  // degree-2 triangle rule (edge midpoints) x 2-point Gauss
       for (const auto& [r, s] : std::array<std::array<double, 2>, 3>{{{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}}})

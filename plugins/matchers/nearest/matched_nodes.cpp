@@ -7,6 +7,8 @@
 #include <basinmesh/data/plane.hpp>
 #include <basinmesh/parallel.hpp>
 
+#include <structured_multigrid.hpp>
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -25,6 +27,8 @@ namespace basinmesh::matching {
 namespace {
 
 using plane::cross;
+// The grid-follow solve's relative residual: its nodes are within 1e-10 of a cell of a direct solve's.
+constexpr double kFollowTolerance = 1e-12;
 constexpr auto dist = plane::distance;
 
 struct Crossing {
@@ -443,39 +447,59 @@ Polyline2 oriented_like(const Polyline2& path, const Polyline2& reference) {
 // The grid follows its moved nodes: border nodes re-spaced between the fixed
 // ones along each side, interior nodes by the discrete harmonic extension
 // (5-point Laplacian) of the fixed nodes' displacement.
-// The factorised 5-point Laplacian of a grid's free nodes (neither border nor fault path): horizons whose
-// fixed nodes are the same (every fault across every horizon, shared chains) share it.
-struct FollowSolver {
-  std::vector<std::int64_t> unknown;  // per node: its unknown, or -1 when fixed
-  std::int64_t count = 0;
-  std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> ldlt;
-};
-
-FollowSolver follow_solver(const GridStack& grids, const HorizonGrid& g, const std::string& where) {
+// The 5-point Laplacian of a grid's free nodes (neither border nor fault path) as a structured stencil:
+// horizons whose fixed nodes are the same (every fault across every horizon, shared chains) share it.
+smoothing::GridStencil follow_stencil(const GridStack& grids, const HorizonGrid& g) {
   const std::uint32_t ni = grids.ni, nj = grids.nj;
-  FollowSolver out;
-  out.unknown.assign(grids.nodes_per_horizon(), -1);
-  for (std::size_t v = 0; v < out.unknown.size(); ++v)
-    if (!(g.flags[v] & (kBorder | kFaultPath))) out.unknown[v] = out.count++;
-  if (out.count == 0) return out;
-  std::vector<Eigen::Triplet<double>> entries;
+  auto fixed = [&](std::size_t v) { return (g.flags[v] & (kBorder | kFaultPath)) != 0; };
+  smoothing::GridStencil a(ni, nj);
   for (std::uint32_t j = 1; j + 1 < nj; ++j)
     for (std::uint32_t i = 1; i + 1 < ni; ++i) {
       const std::size_t v = grids.node(i, j);
-      if (out.unknown[v] < 0) continue;
-      entries.emplace_back(out.unknown[v], out.unknown[v], 4.0);
-      for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni})
-        if (out.unknown[w] >= 0) entries.emplace_back(out.unknown[v], out.unknown[w], -1.0);
+      if (fixed(v)) continue;
+      const std::size_t s = a.at(i, j);
+      a.free[s] = 1;
+      a.a[s] = {4.0};
+      // Stencil directions E, N, W, S (coefficients 1 + 0, 2, 4, 6) and their grid nodes.
+      const std::array<std::pair<int, std::size_t>, 4> sides{{{0, v + 1}, {2, v + ni}, {4, v - 1}, {6, v - ni}}};
+      for (const auto& [d, w] : sides)
+        if (!fixed(w)) a.a[s][1 + d] = -1.0;
     }
-  Eigen::SparseMatrix<double> a(out.count, out.count);
-  a.setFromTriplets(entries.begin(), entries.end());
-  out.ldlt = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>(a);
-  if (out.ldlt->info() != Eigen::Success) throw std::runtime_error(where + ": the grid-follow system is singular");
-  return out;
+  return a;
+}
+
+// The sparse direct solve of the same system, where the multigrid does not converge.
+void solve_direct(const smoothing::GridStencil& a, const smoothing::GridField& b, smoothing::GridField& x,
+                  const std::string& where) {
+  std::vector<std::int64_t> unknown(a.size(), -1);
+  std::vector<std::size_t> node;
+  for (std::size_t s = 0; s < a.size(); ++s)
+    if (a.free[s]) {
+      unknown[s] = static_cast<std::int64_t>(node.size());
+      node.push_back(s);
+    }
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(node.size()), 2);
+  for (std::size_t u = 0; u < node.size(); ++u) {
+    const std::size_t s = node[u];
+    entries.emplace_back(u, u, a.a[s][0]);
+    for (int d = 0; d < 8; ++d)
+      if (a.a[s][1 + d] != 0)
+        entries.emplace_back(u, unknown[s + static_cast<std::size_t>(a.offset(d))], a.a[s][1 + d]);
+    for (int c = 0; c < 2; ++c) rhs(static_cast<Eigen::Index>(u), c) = b[s][c];
+  }
+  const auto n = static_cast<Eigen::Index>(node.size());
+  Eigen::SparseMatrix<double> m(n, n);
+  m.setFromTriplets(entries.begin(), entries.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(m);
+  if (ldlt.info() != Eigen::Success) throw std::runtime_error(where + ": the grid-follow system is singular");
+  const Eigen::MatrixXd solution = ldlt.solve(rhs);
+  for (std::size_t u = 0; u < node.size(); ++u)
+    for (int c = 0; c < 2; ++c) x[node[u]][c] = solution(static_cast<Eigen::Index>(u), c);
 }
 
 void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where,
-                        const FollowSolver& solver) {
+                        const smoothing::GridStencil& stencil) {
   const std::uint32_t ni = grids.ni, nj = grids.nj;
   // The border counter-clockwise from SW.
   std::vector<std::size_t> loop;
@@ -532,21 +556,33 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
       g.uv[at_loop(k)] = {a0[0] + f * (b0[0] - a0[0]), a0[1] + f * (b0[1] - a0[1])};
     }
   }
-  // Interior: Laplace of the displacement, fixed on the border and the fault chains.
-  if (solver.count > 0) {
-    const auto& unknown = solver.unknown;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(solver.count, 2);
+  // Interior: Laplace of the displacement, fixed on the border and the fault chains, by the structured
+  // multigrid: its time grows linearly with the nodes, a sparse factorisation's faster.
+  smoothing::GridField b = stencil.field(), x = stencil.field();
+  bool any = false;
+  for (std::uint32_t j = 1; j + 1 < nj; ++j)
+    for (std::uint32_t i = 1; i + 1 < ni; ++i) {
+      const std::size_t s = stencil.at(i, j);
+      if (!stencil.free[s]) continue;
+      any = true;
+      const std::size_t v = grids.node(i, j);
+      for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni})
+        if (g.flags[w] & (kBorder | kFaultPath))
+          for (int d = 0; d < 2; ++d) b[s][d] += g.uv[w][d] - coons.uv[w][d];
+    }
+  if (any) {
+    smoothing::MultigridSettings settings;
+    settings.tolerance = kFollowTolerance;
+    if (!smoothing::solve_multigrid(stencil, b, x, settings).converged) {
+      x = stencil.field();
+      solve_direct(stencil, b, x, where);
+    }
     for (std::uint32_t j = 1; j + 1 < nj; ++j)
-      for (std::uint32_t i = 1; i + 1 < ni; ++i) {
-        const std::size_t v = grids.node(i, j);
-        if (unknown[v] < 0) continue;
-        for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni})
-          if (unknown[w] < 0)
-            for (int d = 0; d < 2; ++d) rhs(unknown[v], d) += g.uv[w][d] - coons.uv[w][d];
-      }
-    const Eigen::MatrixXd x = solver.ldlt->solve(rhs);
-    for (std::size_t v = 0; v < unknown.size(); ++v)
-      if (unknown[v] >= 0) g.uv[v] = {coons.uv[v][0] + x(unknown[v], 0), coons.uv[v][1] + x(unknown[v], 1)};
+      for (std::uint32_t i = 1; i + 1 < ni; ++i)
+        if (const std::size_t s = stencil.at(i, j); stencil.free[s]) {
+          const std::size_t v = grids.node(i, j);
+          g.uv[v] = {coons.uv[v][0] + x[s][0], coons.uv[v][1] + x[s][1]};
+        }
   }
   for (std::uint32_t j = 0; j + 1 < nj; ++j)
     for (std::uint32_t i = 0; i + 1 < ni; ++i) {
@@ -696,7 +732,7 @@ class FaultMatching {
   }
 
   // Each grid follows its moved nodes once every horizon is matched, side by side: runs of horizons with
-  // the same fixed nodes share one factorised Laplacian. A refusal in the matching of a horizon comes after
+  // the same fixed nodes share one Laplacian stencil. A refusal in the matching of a horizon comes after
   // any fold of the horizons before it, as when they were followed one after another.
   void follow(std::size_t count) {
     if (count == 0) return;
@@ -708,23 +744,23 @@ class FaultMatching {
       if (!same) runs.push_back(h);
     }
     runs.push_back(count);
-    // One Laplacian per run in which a grid moved, factorised side by side; then every grid that moved
+    // One Laplacian per run in which a grid moved, built side by side; then every grid that moved
     // follows (one with no fault keeps its Coons nodes).
     std::vector<std::uint8_t> moved(count);
     for (std::size_t h = 0; h < count; ++h) moved[h] = out_.horizons[h].uv != grids_.horizons[h].uv;
-    std::vector<FollowSolver> solvers(runs.size() - 1);
-    parallel_for(solvers.size(), settings_.threads, [&](std::size_t r) {
+    std::vector<smoothing::GridStencil> stencils(runs.size() - 1);
+    parallel_for(stencils.size(), settings_.threads, [&](std::size_t r) {
       const auto first = std::find(moved.begin() + static_cast<std::ptrdiff_t>(runs[r]),
                                    moved.begin() + static_cast<std::ptrdiff_t>(runs[r + 1]), 1);
       if (first != moved.begin() + static_cast<std::ptrdiff_t>(runs[r + 1])) {
         const auto h = static_cast<std::size_t>(first - moved.begin());
-        solvers[r] = follow_solver(out_, out_.horizons[h], where(h));
+        stencils[r] = follow_stencil(out_, out_.horizons[h]);
       }
     });
     parallel_for(count, settings_.threads, [&](std::size_t h) {
       if (!moved[h]) return;
       const auto r = static_cast<std::size_t>(std::upper_bound(runs.begin(), runs.end(), h) - runs.begin()) - 1;
-      follow_moved_nodes(out_, grids_.horizons[h], out_.horizons[h], where(h), solvers[r]);
+      follow_moved_nodes(out_, grids_.horizons[h], out_.horizons[h], where(h), stencils[r]);
     });
   }
 

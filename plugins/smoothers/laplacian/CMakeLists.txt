@@ -1,9 +1,13 @@
 find_package(CHOLMOD REQUIRED)  # cmake/FindCHOLMOD.cmake: the direct solver
 
-add_library(basinmesh_smooth_core STATIC laplacian_smoothing.cpp horizon_plan.cpp horizon_system.cpp system_solvers.cpp
-                                         grid_stencil.cpp structured_multigrid.cpp)
+# The structured-grid multigrid, also the grid-follow solver of matchers.nearest.
+add_library(basinmesh_multigrid STATIC grid_stencil.cpp structured_multigrid.cpp)
+target_include_directories(basinmesh_multigrid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(basinmesh_multigrid PRIVATE Eigen3::Eigen basinmesh_warnings)
+
+add_library(basinmesh_smooth_core STATIC laplacian_smoothing.cpp horizon_plan.cpp horizon_system.cpp system_solvers.cpp)
 target_include_directories(basinmesh_smooth_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(basinmesh_smooth_core PUBLIC basinmesh::kernel basinmesh_map_core
+target_link_libraries(basinmesh_smooth_core PUBLIC basinmesh::kernel basinmesh_map_core basinmesh_multigrid
                                             PRIVATE Eigen3::Eigen CHOLMOD::CHOLMOD Threads::Threads basinmesh_warnings)
 
 basinmesh_add_plugin(smoothers_laplacian SOURCES laplacian_stage.cpp LIBRARIES basinmesh_smooth_core)

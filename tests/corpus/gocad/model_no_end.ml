@@ -1,5 +1,0 @@
-GOCAD Model3d 1
-HEADER {
-name:m
-}
-TSURF a

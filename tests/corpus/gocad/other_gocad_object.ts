@@ -1,7 +1,0 @@
-GOCAD PLine 1
-HEADER {
-name:case
-}
-ILINE
-VRTX 1 0 0 0
-END

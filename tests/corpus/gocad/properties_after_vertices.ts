@@ -1,8 +1,0 @@
-GOCAD TSurf 1
-HEADER {
-name:case
-}
-TFACE
-VRTX 1 0 0 0
-PROPERTIES a
-END

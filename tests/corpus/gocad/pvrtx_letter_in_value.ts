@@ -1,8 +1,0 @@
-GOCAD TSurf 1
-HEADER {
-name:case
-}
-PROPERTIES a b
-TFACE
-PVRTX 1 0 0 0 7 seven
-END

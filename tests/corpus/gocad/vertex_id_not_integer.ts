@@ -1,7 +1,0 @@
-GOCAD TSurf 1
-HEADER {
-name:case
-}
-TFACE
-VRTX 1.5 0 0 0
-END
