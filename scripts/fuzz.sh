@@ -26,6 +26,11 @@ for t in $targets; do
   corpus=$root/tests/corpus/$format
   [ -d "$corpus" ] || corpus=$root/tests/corpus/${format%%_*}  # irap_binary, irap_ascii -> irap
   [ -d "$corpus" ] && seeds+=("$corpus")
+  if [ -f "$corpus/cases.yaml" ]; then  # a corpus of cases in one file: each case a seed file
+    mkdir -p "$work/$format-seeds"
+    python3 "$root/tests/corpus/write_cases.py" "$corpus/cases.yaml" "$work/$format-seeds"
+    seeds=("$work/$format-seeds")
+  fi
   [ -f "$root/tests/fuzz/$format.seeds" ] && while read -r s; do
     [ -e "$root/../shared/$s" ] && cp "$root/../shared/$s" "$work/$format/"
   done < "$root/tests/fuzz/$format.seeds"

@@ -10,7 +10,7 @@ packages=(
   libsuitesparse-dev libopenblas0
   libgtest-dev libgmock-dev libbenchmark-dev
   tetgen gmsh python3 python3-vtk9 python3-meshio python3-numpy
-  libopm-common-dev clang libclang-rt-14-dev clang-format clang-tidy
+  python3-yaml libopm-common-dev clang libclang-rt-14-dev clang-format clang-tidy
 )
 
 missing=()

@@ -6,6 +6,7 @@
 #include <text_scanner.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -159,6 +160,16 @@ class MshParser {
     const auto token = s_.next_token();
     if (token != "$End" + std::string(section) || !s_.at_end_of_line())
       s_.expected("$End" + std::string(section), s_.line());
+  }
+  // The first line of $Nodes or $Elements: blocks, entries, smallest and largest tag.
+  std::array<std::int64_t, 4> section_header(const std::string& entry) {
+    need_line("the " + entry + " header: blocks " + entry + "s minTag maxTag");
+    const auto blocks = count("the number of " + entry + " blocks");
+    const auto total = count("the number of " + entry + "s");
+    const auto min = s_.integer("the smallest " + entry + " tag");
+    const auto max = s_.integer("the largest " + entry + " tag");
+    end_of_line("the largest " + entry + " tag");
+    return {blocks, total, min, max};
   }
   // A count that the rest of the file can hold (each entry takes at least two bytes).
   std::int64_t count(std::string_view what) {
@@ -402,12 +413,7 @@ class MshParser {
 
   void nodes() {
     if (have_nodes_) s_.fail("expected one $Nodes section, found a second one");
-    need_line("the node header: blocks nodes minTag maxTag");
-    const auto blocks = count("the number of node blocks");
-    const auto total = count("the number of nodes");
-    const auto min = s_.integer("the smallest node tag");
-    const auto max = s_.integer("the largest node tag");
-    end_of_line("the largest node tag");
+    const auto [blocks, total, min, max] = section_header("node");
     node_map_.reset(min, max, static_cast<std::size_t>(total));
     std::vector<double> xyz;
     // A node takes at least 8 bytes (tag line and coordinates line): never trust the header further.
@@ -469,12 +475,7 @@ class MshParser {
   void elements() {
     if (have_elements_) s_.fail("expected one $Elements section, found a second one");
     if (!have_nodes_) s_.fail("expected $Nodes before $Elements");
-    need_line("the element header: blocks elements minTag maxTag");
-    const auto blocks = count("the number of element blocks");
-    const auto total = count("the number of elements");
-    const auto min = s_.integer("the smallest element tag");
-    const auto max = s_.integer("the largest element tag");
-    end_of_line("the largest element tag");
+    const auto [blocks, total, min, max] = section_header("element");
     TagMap seen;
     seen.reset(min, max, static_cast<std::size_t>(total));
     // A volume element line takes at least 10 bytes: never reserve for more than the file can hold.

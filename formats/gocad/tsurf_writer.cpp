@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <system_error>
@@ -147,14 +146,7 @@ std::string format_tsurf(const BasinModel& model, std::string_view surface) {
 
 void write_tsurf(const BasinModel& model, const std::filesystem::path& path, std::string_view surface) {
   const auto text = format_tsurf(model, surface);  // throws before any file exists
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.temporary(), std::ios::binary);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  }
-  file.commit();
+  AtomicFile::write(path, text);
 }
 
 }  // namespace basinmesh::gocad

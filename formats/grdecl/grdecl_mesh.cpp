@@ -44,6 +44,10 @@ std::vector<double> map_coordinates(const Deck& deck) {
   return coord;
 }
 
+Pillars::Pillars(const Deck& deck, const MeshOptions& options)
+    : mapped(options.apply_mapaxes && deck.map_axes.size() == 6 && deck.grid_unit_map != "MAP"),
+      coord(mapped ? map_coordinates(deck) : deck.coord) {}
+
 namespace {
 
 // Node orders within the VTK hexahedron h[0..7] (0-3 one face, 4-7 the opposite one, h[q+4] across
@@ -222,18 +226,16 @@ constexpr std::array<std::array<int, 4>, 6> kFaceCorners = {{
 
 VolumeMesh build_volume_mesh(const Deck& deck, const MeshOptions& options, MeshReport* report_out) {
   MeshReport report;
-  std::vector<double> mapped;
-  const bool map = options.apply_mapaxes && deck.map_axes.size() == 6 && deck.grid_unit_map != "MAP";
-  if (map) mapped = map_coordinates(deck);
-  const CornerPointGrid grid(deck, map ? mapped : deck.coord);
+  const Pillars pillars(deck, options);
+  const CornerPointGrid grid(deck, pillars.coord);
   const auto nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
   report.cells = deck.cell_count();
   report.active = deck.active_count();
-  report.mapaxes_applied = map;
+  report.mapaxes_applied = pillars.mapped;
 
   VolumeMesh mesh;
   mesh.crs = coordinate_system(deck);
-  if (map) mesh.crs.map_axes.clear();  // the coordinates are the map's now
+  if (pillars.mapped) mesh.crs.map_axes.clear();  // the coordinates are the map's now
 
   // Handedness, once per grid: the sign of the total volume in (x, y, z up). Mirroring z flips the
   // sign of every volume computed in (x, y, depth).

@@ -57,4 +57,12 @@ CoordinateSystem coordinate_system(const Deck& deck);
 // MAPAXES applied to COORD: (x, y) -> origin + x * unit X axis + y * unit Y axis.
 std::vector<double> map_coordinates(const Deck& deck);
 
+// COORD as the mesh and the model are built from it: MAPAXES applied when asked for, present, and the
+// grid not in map units already (GRIDUNIT ... MAP).
+struct Pillars {
+  Pillars(const Deck& deck, const MeshOptions& options);
+  bool mapped = false;
+  std::vector<double> coord;
+};
+
 }  // namespace basinmesh::grdecl

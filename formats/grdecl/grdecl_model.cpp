@@ -293,16 +293,14 @@ struct FaceFaults {
 
 BasinModel build_basin_model(const Deck& deck, const MeshOptions& options, ModelReport* report_out) {
   ModelReport report;
-  std::vector<double> mapped;
-  const bool map = options.apply_mapaxes && deck.map_axes.size() == 6 && deck.grid_unit_map != "MAP";
-  if (map) mapped = map_coordinates(deck);
-  const CornerPointGrid grid(deck, map ? mapped : deck.coord);
+  const Pillars pillars(deck, options);
+  const CornerPointGrid grid(deck, pillars.coord);
   const auto nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
   const FaceFaults faces(deck);
 
   BasinModel model;
   model.crs = coordinate_system(deck);
-  if (map) model.crs.map_axes.clear();
+  if (pillars.mapped) model.crs.map_axes.clear();
 
   // Upward normals: the sign of the (i, j) frame in map view, once per grid.
   double area = 0;

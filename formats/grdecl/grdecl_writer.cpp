@@ -7,7 +7,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -316,15 +315,7 @@ std::string format_deck(const Deck& deck) {
 Deck write_grdecl(const VolumeMesh& mesh, const fs::path& path) {
   const auto deck = deck_from_mesh(mesh);  // throws before any file exists
   const auto text = format_deck(deck);
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.temporary(), std::ios::binary);
-    if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) throw std::runtime_error(path.string() + ": write error");
-  }
-  file.commit();
+  AtomicFile::write(path, text);
   return deck;
 }
 

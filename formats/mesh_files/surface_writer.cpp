@@ -73,6 +73,17 @@ SurfaceWriteSummary write_surface(const BasinModel& model, const std::filesystem
     const auto& p = mesh.point(v);
     out.real(p[0]).put(' ').real(p[1]).put(' ').real(p[2]);
   };
+  // OFF's and PLY's body: a line per vertex, then "3 a b c" per triangle (0-based).
+  const auto points_then_triangles = [&] {
+    for (auto v : mesh.vertices()) {
+      point(v);
+      out.put('\n');
+    }
+    for (auto f : mesh.faces()) {
+      const auto c = corners(mesh, f);
+      out.text("3 ").integer(c[0]).put(' ').integer(c[1]).put(' ').integer(c[2]).put('\n');
+    }
+  };
   if (ext == ".obj") {
     out.text("# basinmesh: surface ").text(label).put('\n');
     for (auto v : mesh.vertices()) {
@@ -90,28 +101,14 @@ SurfaceWriteSummary write_surface(const BasinModel& model, const std::filesystem
         .put(' ')
         .integer(static_cast<std::int64_t>(mesh.n_faces()))
         .text(" 0\n");
-    for (auto v : mesh.vertices()) {
-      point(v);
-      out.put('\n');
-    }
-    for (auto f : mesh.faces()) {
-      const auto c = corners(mesh, f);
-      out.text("3 ").integer(c[0]).put(' ').integer(c[1]).put(' ').integer(c[2]).put('\n');
-    }
+    points_then_triangles();
   } else if (ext == ".ply") {
     out.text("ply\nformat ascii 1.0\ncomment basinmesh: surface ").text(label).text("\nelement vertex ");
     out.integer(static_cast<std::int64_t>(mesh.n_vertices()));
     out.text("\nproperty double x\nproperty double y\nproperty double z\nelement face ");
     out.integer(static_cast<std::int64_t>(mesh.n_faces()))
         .text("\nproperty list uchar int vertex_indices\nend_header\n");
-    for (auto v : mesh.vertices()) {
-      point(v);
-      out.put('\n');
-    }
-    for (auto f : mesh.faces()) {
-      const auto c = corners(mesh, f);
-      out.text("3 ").integer(c[0]).put(' ').integer(c[1]).put(' ').integer(c[2]).put('\n');
-    }
+    points_then_triangles();
   } else {
     // Binary STL: an 80-byte header, the triangle count, then per triangle a normal, three corners and 2 bytes.
     std::string header = "basinmesh: surface " + label;

@@ -7,7 +7,6 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -71,14 +70,7 @@ void write_polygons_xyz(const PolylineSet& set, const std::filesystem::path& pat
     if (line.closed) point(line.points.front());
     text += "999.000000 999.000000 999.000000\n";
   }
-  AtomicFile file(path);
-  {
-    std::ofstream out(file.temporary(), std::ios::binary);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + path.string());
-  }
-  file.commit();
+  AtomicFile::write(path, text);
 }
 
 Identification identify_polygons_xyz(const std::filesystem::path& path, std::string_view head) {

@@ -111,14 +111,7 @@ SurfaceGrid parse_zmap(std::string_view text, const std::filesystem::path& name)
 SurfaceGrid read_zmap(const std::filesystem::path& path) { return parse_zmap(read_file(path), path); }
 
 Identification identify_zmap_grid(const std::filesystem::path&, std::string_view head) {
-  switch (zmap::kind(head)) {
-    case zmap::Kind::grid:
-      return Identification::yes;
-    case zmap::Kind::undecided:
-      return Identification::unknown;
-    default:
-      return Identification::no;
-  }
+  return zmap::identify(head, zmap::Kind::grid);
 }
 
 }  // namespace basinmesh

@@ -60,4 +60,10 @@ Kind kind(std::string_view head) {
   return Kind::undecided;
 }
 
+Identification identify(std::string_view head, Kind wanted) {
+  const Kind k = kind(head);
+  if (k == wanted) return Identification::yes;
+  return k == Kind::undecided ? Identification::unknown : Identification::no;
+}
+
 }  // namespace basinmesh::zmap

@@ -3,6 +3,8 @@
 // kind of header a file starts with.
 #include "text_scanner.hpp"
 
+#include <basinmesh/stage_descriptor.hpp>
+
 #include <string_view>
 #include <vector>
 
@@ -22,5 +24,7 @@ bool next_header_line(TextScanner& s);
 
 // The kind of the first `@` line in `head` (the first bytes of a file).
 [[nodiscard]] Kind kind(std::string_view head);
+// Whether `head` starts a file of kind `wanted`: unknown while only comments have been seen.
+[[nodiscard]] Identification identify(std::string_view head, Kind wanted);
 
 }  // namespace basinmesh::zmap

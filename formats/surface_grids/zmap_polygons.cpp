@@ -107,14 +107,7 @@ PolylineSet read_zmap_polygons(const std::filesystem::path& path, ZSense z) {
 }
 
 Identification identify_zmap_polygons(const std::filesystem::path&, std::string_view head) {
-  switch (zmap::kind(head)) {
-    case zmap::Kind::points:
-      return Identification::yes;
-    case zmap::Kind::undecided:
-      return Identification::unknown;
-    default:
-      return Identification::no;
-  }
+  return zmap::identify(head, zmap::Kind::points);
 }
 
 }  // namespace basinmesh

@@ -73,13 +73,7 @@ int execute_plan(const Plan& plan, int threads, const std::string& report, bool 
   const RunResult result = execute(plan, options);
   std::signal(SIGINT, SIG_DFL);
   if (!report.empty()) {
-    AtomicFile file(report);
-    {
-      std::ofstream out(file.temporary(), std::ios::binary);
-      out << run_report_json(plan, result);
-      if (!out) throw std::runtime_error("cannot write the run report " + report);
-    }
-    file.commit();
+    AtomicFile::write(report, run_report_json(plan, result));
   }
   if (result.status == StageStatus::failed) {
     const auto* s = plan.find(result.failed_stage);

@@ -53,6 +53,7 @@ void AtomicFile::write(const std::filesystem::path& target, std::string_view tex
   {
     std::ofstream out(file.temporary(), std::ios::binary);
     out << text;
+    out.close();
     if (!out) throw std::runtime_error(target.string() + ": cannot write");
   }
   file.commit();

@@ -183,19 +183,26 @@ class CompareWorkflow(unittest.TestCase):
         self.assertFalse(out.exists())
 
 
-class AbSmoothing(unittest.TestCase):
+class ShippedWorkflowOnModelA2(unittest.TestCase):
+    """Runs a workflow of workflows/ as shipped on modelA2 (--set read.path) in a temporary working folder."""
+
+    def run_shipped(self, name, work):
+        """The folder the workflow wrote (<work>/<name>); skips the test without modelA2."""
+        if not MODEL_A2.exists():
+            self.skipTest("../shared/data/ringmesh/modelA2.ml is not beside the checkout")
+        r = subprocess.run([BIN, "run", str(SOURCE / "workflows" / f"{name}.yaml"), "--set", f"read.path={MODEL_A2}"],
+                           cwd=work, capture_output=True, text=True, timeout=900)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return Path(work) / name
+
+
+class AbSmoothing(ShippedWorkflowOnModelA2):
     """workflows/ab-smoothing.yaml as shipped, on modelA2 (--set read.path): one branch per weighting made by its `vary:`,
     gathered by analyzers.compare, everything written under the working folder."""
 
     def test_three_weightings_compared_on_modelA2(self):
-        if not MODEL_A2.exists():
-            self.skipTest("../shared/data/ringmesh/modelA2.ml is not beside the checkout")
         with tempfile.TemporaryDirectory(prefix="basinmesh-ab-") as work:
-            r = subprocess.run([BIN, "run", str(SOURCE / "workflows" / "ab-smoothing.yaml"), "--set", f"read.path={MODEL_A2}"],
-                               cwd=work,
-                               capture_output=True, text=True, timeout=900)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            out = Path(work) / "ab-smoothing"
+            out = self.run_shipped("ab-smoothing", work)
             weights = ["uniform", "cotangent", "mean_value"]
             self.assertEqual(sorted(p.name for p in out.iterdir() if p.suffix != ".vtp"),
                              sorted(["report.html", "report.json"] + [f"mesh.{w}.vtu" for w in weights]))
@@ -217,7 +224,7 @@ class AbSmoothing(unittest.TestCase):
                 self.assertGreater(d["improved"] + d["worsened"], 0, d)
 
 
-class AbUnfolding(unittest.TestCase):
+class AbUnfolding(ShippedWorkflowOnModelA2):
     """workflows/ab-unfolding.yaml as shipped, on modelA2 (--set read.path) with the paper's placement: the mean-value
     flattening against the plan projection. The projection puts a grid node at one plan position on
     every horizon: its columns lean less (mean and 95th percentile). The flattening keeps the dipping
@@ -225,16 +232,10 @@ class AbUnfolding(unittest.TestCase):
     meshes valid and conforming by the independent checker, with the box's volume."""
 
     def test_harmonic_against_projection_on_modelA2(self):
-        if not MODEL_A2.exists():
-            self.skipTest("../shared/data/ringmesh/modelA2.ml is not beside the checkout")
         sys.path.insert(0, str(SOURCE / "tests" / "mesher"))
         import mesh_checker
         with tempfile.TemporaryDirectory(prefix="basinmesh-ab-") as work:
-            r = subprocess.run([BIN, "run", str(SOURCE / "workflows" / "ab-unfolding.yaml"), "--set", f"read.path={MODEL_A2}"],
-                               cwd=work,
-                               capture_output=True, text=True, timeout=900)
-            self.assertEqual(r.returncode, 0, r.stderr)
-            out = Path(work) / "ab-unfolding"
+            out = self.run_shipped("ab-unfolding", work)
             for name in ("harmonic", "projection"):
                 report = mesh_checker.check(str(out / f"{name}.vtu"), expect_volume=7.76228600459e11, volume_rtol=1e-6)
                 self.assertTrue(report["ok"], (name, report["violations"]))

@@ -74,18 +74,13 @@ class CompareTwoVariants : public ::testing::Test {
 };
 
 TEST(CompareDirection, FollowsTheMetricsOfAnalyzersQuality) {
-  EXPECT_EQ(direction_of("orthogonality"), Direction::higher_is_better);
-  EXPECT_EQ(direction_of("scaled_jacobian.wedge"), Direction::higher_is_better);
-  EXPECT_EQ(direction_of("hex_fraction_by_volume"), Direction::higher_is_better);
-  EXPECT_EQ(direction_of("column_tilt"), Direction::lower_is_better);
-  EXPECT_EQ(direction_of("xy_angle_deviation"), Direction::lower_is_better);
-  EXPECT_EQ(direction_of("node_to_horizon_distance"), Direction::lower_is_better);
-  EXPECT_EQ(direction_of("cells_with_scaled_jacobian_below_0.3"), Direction::lower_is_better);
-  EXPECT_EQ(direction_of("face_non_orthogonality"), Direction::lower_is_better);
-  EXPECT_EQ(direction_of("inverted_cells"), Direction::lower_is_better);
-  EXPECT_EQ(direction_of("cells.hexahedron"), Direction::neutral);
-  EXPECT_EQ(direction_of("volume"), Direction::neutral);
-  EXPECT_EQ(direction_of("mystery"), Direction::neutral);
+  for (const auto* name : {"orthogonality", "scaled_jacobian.wedge", "hex_fraction_by_volume"})
+    EXPECT_EQ(direction_of(name), Direction::higher_is_better) << name;
+  for (const auto* name : {"column_tilt", "xy_angle_deviation", "node_to_horizon_distance",
+                           "cells_with_scaled_jacobian_below_0.3", "face_non_orthogonality", "inverted_cells"})
+    EXPECT_EQ(direction_of(name), Direction::lower_is_better) << name;
+  for (const auto* name : {"cells.hexahedron", "volume", "mystery"})
+    EXPECT_EQ(direction_of(name), Direction::neutral) << name;
 }
 
 TEST_F(CompareTwoVariants, MarksTheBestVariantInTheMetricsDirection) {

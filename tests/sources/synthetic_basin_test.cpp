@@ -153,24 +153,24 @@ SyntheticBasinSpec coarse() {
   return s;
 }
 
+SyntheticBasinSpec coarse_with(std::vector<SyntheticFault> faults) {
+  SyntheticBasinSpec s = coarse();
+  s.faults = std::move(faults);
+  return s;
+}
+
 SyntheticBasinSpec no_faults() {
   SyntheticBasinSpec s = coarse();
   s.faults.clear();
   return s;
 }
 
-SyntheticBasinSpec vertical_fault() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {{4300, 3000, 0, 90, 120}};
-  return s;
-}
+SyntheticBasinSpec vertical_fault() { return coarse_with({{4300, 3000, 0, 90, 120}}); }
 
 SyntheticBasinSpec dipping_fault() { return coarse(); }  // the default fault: dip 60°, throw 150 m
 
 SyntheticBasinSpec three_faults() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {{2500, 3000, 0, 60, 100}, {5000, 3000, 180, 75, 150}, {7500, 3000, 0, 90, 80}};
-  return s;
+  return coarse_with({{2500, 3000, 0, 60, 100}, {5000, 3000, 180, 75, 150}, {7500, 3000, 0, 90, 80}});
 }
 
 SyntheticBasinSpec oblique_fault() {
@@ -192,26 +192,14 @@ SyntheticBasinSpec corner_fault() {
 }
 
 // A throw larger than the layers: the lips of one fault interleave across horizons.
-SyntheticBasinSpec big_throw() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {{5000, 3000, 10, 65, 450}};
-  return s;
-}
+SyntheticBasinSpec big_throw() { return coarse_with({{5000, 3000, 10, 65, 450}}); }
 
 // A throw larger than all the layers: between the footwall's bottom lip and the hanging wall's top
 // lip no rock touches the plane, and the fault surface comes in two parts.
-SyntheticBasinSpec huge_throw() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {{5000, 3000, 0, 60, 2000}};
-  return s;
-}
+SyntheticBasinSpec huge_throw() { return coarse_with({{5000, 3000, 0, 60, 2000}}); }
 
 // Near the east side, the deeper horizons' traces leave the box: lips are missing there.
-SyntheticBasinSpec edge_fault() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {{9400, 3000, 0, 60, 150}};
-  return s;
-}
+SyntheticBasinSpec edge_fault() { return coarse_with({{9400, 3000, 0, 60, 150}}); }
 
 // Map coordinates, as real models come: the tolerances are relative to the box, not to the origin.
 SyntheticBasinSpec utm() {
@@ -229,11 +217,7 @@ SyntheticFault isolated_fault_at(double x, double y, double strike, double fault
 
 // An isolated fault through every horizon, its trace on a grid line (x = 4000 at 200 m): the
 // trace runs through grid vertices.
-SyntheticBasinSpec isolated_fault() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {isolated_fault_at(4000, 3000, 0, 120, 3000)};
-  return s;
-}
+SyntheticBasinSpec isolated_fault() { return coarse_with({isolated_fault_at(4000, 3000, 0, 120, 3000)}); }
 
 // Oblique, on H2 and H3 only, its tips 150 m further out on H3 than on H2.
 SyntheticBasinSpec isolated_partial() {
@@ -247,9 +231,7 @@ SyntheticBasinSpec isolated_partial() {
 
 // An isolated fault (F1) in the hanging wall of a dipping one (F2) that crosses the box.
 SyntheticBasinSpec isolated_beside_dipping() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {isolated_fault_at(5000, 3000, 0, 100, 2000), {2000, 3000, 0, 60, 100}};
-  return s;
+  return coarse_with({isolated_fault_at(5000, 3000, 0, 100, 2000), {2000, 3000, 0, 60, 100}});
 }
 
 // Map coordinates, a strike of 115° (dipping south-west) and a trace that shortens going down.
@@ -272,9 +254,7 @@ SyntheticBasinSpec isolated_single() {
 
 // The shortest trace there may be, 4 resolutions, and a hanging wall to the west (strike 180).
 SyntheticBasinSpec isolated_short() {
-  SyntheticBasinSpec s = coarse();
-  s.faults = {isolated_fault_at(5130, 2870, 180, 80, 4 * s.resolution)};
-  return s;
+  return coarse_with({isolated_fault_at(5130, 2870, 180, 80, 4 * coarse().resolution)});
 }
 
 SyntheticBasinSpec flat(SyntheticBasinSpec s) {

@@ -12,6 +12,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "corpus"))
+from write_cases import write_cases  # noqa: E402
+
 SHARED = os.environ.get("BASINMESH_SHARED_DIR", "")
 BIN = os.environ["BASINMESH_BIN"]
 SOURCE = os.environ["BASINMESH_SOURCE_DIR"]
@@ -91,18 +94,18 @@ def check_vtp():
 
 
 def check_bad_input():
-    corpus = os.path.join(SOURCE, "tests", "corpus", "gocad")
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as cases, tempfile.TemporaryDirectory() as tmp:
+        written = dict(write_cases(os.path.join(SOURCE, "tests", "corpus", "gocad", "cases.yaml"), cases))
         for case, ext in (("missing_vertex.ts", ".vtu"), ("missing_vertex.ts", ".vtp"), ("truncated.ts", ".vtp"),
                           ("random_bytes.ts", ".vtp")):
+            path = os.path.join(cases, case)
             out = os.path.join(tmp, "out" + ext)
-            run = subprocess.run([BIN, "convert", os.path.join(corpus, case), out], capture_output=True, text=True)
+            run = subprocess.run([BIN, "convert", path, out], capture_output=True, text=True)
             assert run.returncode != 0, (case, ext, run.stdout, run.stderr)
             assert not os.path.exists(out), (case, ext)
             if ext == ".vtp":
-                with open(os.path.join(corpus, os.path.splitext(case)[0] + ".expected")) as f:
-                    message = f.read().strip().split(":", 1)[1]  # without the display name
-                assert os.path.join(corpus, case) + ":" + message in run.stderr, (case, run.stderr)
+                message = written[path].split(":", 1)[1]  # without the display name
+                assert path + ":" + message in run.stderr, (case, run.stderr)
             assert not os.listdir(tmp), os.listdir(tmp)
     print("bad input: non-zero exit, file:line message, no output file")
 

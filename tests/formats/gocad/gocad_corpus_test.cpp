@@ -1,49 +1,65 @@
-// The bad-input corpus (tests/corpus/gocad/): every case is a ParseError whose
-// text is exactly <case>.expected, with the case's file name as the display name.
+// The bad-input corpus (tests/corpus/gocad/cases.yaml): every case is a ParseError whose text is exactly
+// the case's `expected`, with the case's file name as the display name; read from a file, the message
+// names the file.
 #include "gocad_reader.hpp"
 #include "parse_error.hpp"
-#include "text_scanner.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace basinmesh {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kCorpus = fs::path(BASINMESH_SOURCE_DIR) / "tests" / "corpus" / "gocad";
+struct Case {
+  std::string file, expected, content;
+};
 
-std::string trimmed(std::string s) {
-  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-  return s;
+std::vector<Case> corpus() {
+  const YAML::Node doc = YAML::LoadFile((fs::path(BASINMESH_SOURCE_DIR) / "tests/corpus/gocad/cases.yaml").string());
+  std::vector<Case> cases;
+  for (const auto& c : doc["cases"]) {
+    std::string content;
+    if (c["bytes"]) {
+      const auto bytes = c["bytes"].as<YAML::Binary>();
+      content.assign(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    } else {
+      content = c["text"].as<std::string>();
+    }
+    cases.push_back({c["file"].as<std::string>(), c["expected"].as<std::string>(), std::move(content)});
+  }
+  return cases;
+}
+
+// The case written as a file named as it is in the corpus.
+fs::path write_case(const test::TempDir& dir, const Case& c) {
+  const fs::path path = dir / c.file;
+  std::ofstream(path, std::ios::binary) << c.content;
+  return path;
 }
 
 TEST(GocadCorpus, EveryCaseFailsWithItsExpectedMessage) {
-  std::size_t cases = 0;
   std::set<std::string> seen;
-  for (const auto& entry : fs::directory_iterator(kCorpus)) {
-    const auto& path = entry.path();
-    if (path.extension() == ".expected") continue;
-    ++cases;
-    seen.insert(path.stem().string());
-    const auto expected_file = fs::path(path).replace_extension(".expected");
-    ASSERT_TRUE(fs::exists(expected_file)) << expected_file;
-    const auto expected = trimmed(read_file(expected_file));
-    const auto text = read_file(path);
+  for (const Case& c : corpus()) {
+    EXPECT_TRUE(seen.insert(fs::path(c.file).stem().string()).second) << c.file << " twice";
     try {
-      (void)gocad::parse_gocad(text, path.filename());
-      ADD_FAILURE() << path.filename() << " was read without error";
+      (void)gocad::parse_gocad(c.content, c.file);
+      ADD_FAILURE() << c.file << " was read without error";
     } catch (const ParseError& e) {
-      EXPECT_EQ(e.what(), expected) << path.filename();
+      EXPECT_EQ(e.what(), c.expected) << c.file;
     } catch (const std::exception& e) {
-      ADD_FAILURE() << path.filename() << ": not a ParseError: " << e.what();
+      ADD_FAILURE() << c.file << ": not a ParseError: " << e.what();
     }
   }
-  EXPECT_GE(cases, 20U);
+  EXPECT_GE(seen.size(), 35U);
   // The cases the brief names, at least.
   for (const auto* name : {"truncated", "missing_vertex", "letter_in_coordinate", "nan_coordinate", "inf_coordinate",
                            "atom_missing_vertex", "empty", "random_bytes", "unterminated_header"})
@@ -51,14 +67,18 @@ TEST(GocadCorpus, EveryCaseFailsWithItsExpectedMessage) {
 }
 
 TEST(GocadCorpus, ReadingFromDiskNamesTheFile) {
-  const auto path = kCorpus / "missing_vertex.ts";
-  try {
-    (void)gocad::read_gocad(path);
-    ADD_FAILURE() << "no error";
-  } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":", 0), 0U) << e.what();
+  const test::TempDir dir("gocad-corpus");
+  for (const Case& c : corpus()) {
+    const fs::path path = write_case(dir, c);
+    try {
+      (void)gocad::read_gocad(path);
+      ADD_FAILURE() << c.file << ": no error";
+    } catch (const ParseError& e) {
+      // The same message, the display name replaced by the path.
+      EXPECT_EQ(e.what(), path.string() + c.expected.substr(c.file.size())) << c.file;
+    }
   }
-  EXPECT_THROW((void)gocad::read_gocad(kCorpus / "no such file.ts"), std::runtime_error);
+  EXPECT_THROW((void)gocad::read_gocad(dir / "no such file.ts"), std::runtime_error);
 }
 
 }  // namespace

@@ -38,16 +38,6 @@ namespace fs = std::filesystem;
 
 class MeshFiles : public test::TempDirTest {};
 
-void expect_same_crs(const CoordinateSystem& a, const CoordinateSystem& b) {
-  EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.projection, b.projection);
-  EXPECT_EQ(a.datum, b.datum);
-  EXPECT_EQ(a.axis_names, b.axis_names);
-  EXPECT_EQ(a.axis_units, b.axis_units);
-  EXPECT_EQ(a.z_was_depth, b.z_was_depth);
-  EXPECT_EQ(a.map_axes, b.map_axes);
-}
-
 VolumeMesh mesh_with_crs() {
   auto mesh = test::mixed_mesh();
   mesh.crs.datum = "WGS84";
@@ -67,7 +57,7 @@ TEST_F(MeshFiles, VtuWrittenByWritersVtuComesBackIdentical) {
   const auto back = read_vtu(dir_ / "mesh.vtu", {}, &notes);
   EXPECT_EQ(output.finish(), "");
   test::expect_same_mesh(back, mesh);
-  expect_same_crs(back.crs, mesh.crs);
+  EXPECT_EQ(back.crs, mesh.crs);
   EXPECT_TRUE(notes.messages.empty()) << notes.messages.front();
   VtuReadOptions no_faces;
   no_faces.faces = false;
@@ -226,7 +216,7 @@ std::map<std::pair<int, int>, BorderTag> tagged_edges(const Surface& s) {
 
 void expect_same_model(const BasinModel& got, const BasinModel& want) {
   EXPECT_EQ(got.name, want.name);
-  expect_same_crs(got.crs, want.crs);
+  EXPECT_EQ(got.crs, want.crs);
   for (auto role : {SurfaceRole::horizon, SurfaceRole::fault, SurfaceRole::boundary}) {
     const auto& a = got.surfaces(role);
     const auto& b = want.surfaces(role);

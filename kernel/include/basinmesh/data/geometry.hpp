@@ -33,6 +33,8 @@ struct CoordinateSystem {
   bool z_was_depth = false;  // the source stored depth (positive down); z is negated here
   // Eclipse MAPAXES: a point on the map Y axis, the origin, a point on the X axis; empty when absent.
   std::vector<double> map_axes;
+
+  bool operator==(const CoordinateSystem&) const = default;
 };
 
 }  // namespace basinmesh
