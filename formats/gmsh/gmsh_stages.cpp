@@ -54,6 +54,7 @@ std::string msh_writer_write(RunContext& ctx, const std::filesystem::path& path)
   MshWriteOptions options;
   options.data = ctx.params().boolean("data");
   options.binary = ctx.params().boolean("binary");
+  options.threads = ctx.threads();
   const auto summary = write_msh(*mesh, path, options);
   return std::to_string(mesh->point_count()) + " nodes, " + std::to_string(mesh->cell_count()) + " cells (" +
          mesh->cell_counts().describe("prisms") + ") in " + std::to_string(summary.volume_entities) +

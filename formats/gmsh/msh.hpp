@@ -21,6 +21,7 @@ inline constexpr std::string_view kUntaggedFaces = "untagged_faces";
 struct MshWriteOptions {
   bool data = true;     // point and cell arrays as $NodeData / $ElementData
   bool binary = false;  // binary MSH 4.1 (little-endian, 8-byte size_t), as Gmsh writes it
+  int threads = 1;      // ASCII numbers formatted side by side (the same bytes)
 };
 
 struct MshWriteSummary {

@@ -230,8 +230,8 @@ Layout plan(const VolumeMesh& mesh) {
 // The sections of one file, in order, ASCII or binary.
 class MshSections {
  public:
-  MshSections(TextOutput& out, const VolumeMesh& mesh, const Layout& layout, bool binary)
-      : out_(out), mesh_(mesh), l_(layout), bin_(binary) {}
+  MshSections(TextOutput& out, const VolumeMesh& mesh, const Layout& layout, bool binary, int threads)
+      : out_(out), mesh_(mesh), l_(layout), bin_(binary), threads_(threads) {}
 
   void header() {
     if (bin_) {
@@ -298,14 +298,12 @@ class MshSections {
       const auto n = static_cast<std::int64_t>(points);
       out_.text("1 ").integer(n).text(" 1 ").integer(n).put('\n');
       out_.integer(node_dim).put(' ').integer(node_entity).text(" 0 ").integer(n).put('\n');
-      for (std::int64_t p = 1; p <= n; ++p) out_.integer(p).put('\n');
-      for (std::size_t p = 0; p < points; ++p)
-        out_.real(mesh_.points[3 * p])
-            .put(' ')
-            .real(mesh_.points[3 * p + 1])
-            .put(' ')
-            .real(mesh_.points[3 * p + 2])
-            .put('\n');
+      out_.items(points, threads_,
+                 [](TextBuffer& o, std::size_t p) { o.integer(static_cast<std::int64_t>(p) + 1).put('\n'); });
+      const double* xyz = mesh_.points.data();
+      out_.items(points, threads_, [xyz](TextBuffer& o, std::size_t p) {
+        o.real(xyz[3 * p]).put(' ').real(xyz[3 * p + 1]).put(' ').real(xyz[3 * p + 2]).put('\n');
+      });
     }
     out_.text("$EndNodes\n");
   }
@@ -367,36 +365,41 @@ class MshSections {
       out_.integer(b.dim).put(' ').integer(b.entity).put(' ').integer(b.type).put(' ');
       out_.integer(static_cast<std::int64_t>(b.members.size())).put('\n');
     }
-    for (auto m : b.members) {
-      const auto i = static_cast<std::size_t>(m);
+    // Member m's tag and its node tags in Gmsh's order.
+    auto with_element = [&](std::size_t m, const auto& write) {
+      const auto i = static_cast<std::size_t>(b.members[m]);
       if (b.dim == 3) {
         const auto type = static_cast<CellType>(mesh_.cell_types[i]);
         const auto* nodes = &mesh_.connectivity[static_cast<std::size_t>(mesh_.offsets[i])];
-        element(i + 1, basinmesh::node_count(type), [&](int k) { return nodes[msh::vtk_node(type, k)]; });
+        write(i + 1, basinmesh::node_count(type), [&](int k) { return nodes[msh::vtk_node(type, k)]; });
       } else {
         const auto* nodes = &mesh_.face_connectivity[static_cast<std::size_t>(mesh_.face_offsets[i])];
-        element(cells + i + 1, static_cast<int>(mesh_.face_offsets[i + 1] - mesh_.face_offsets[i]),
-                [&](int k) { return nodes[k]; });
+        write(cells + i + 1, static_cast<int>(mesh_.face_offsets[i + 1] - mesh_.face_offsets[i]),
+              [&](int k) { return nodes[k]; });
       }
-    }
-  }
-
-  template <class Node>
-  void element(std::size_t tag, int count, const Node& node) {
+    };
     if (bin_) {
-      size(out_, tag);
-      for (int k = 0; k < count; ++k) size(out_, static_cast<std::size_t>(node(k) + 1));
+      for (std::size_t m = 0; m < b.members.size(); ++m)
+        with_element(m, [&](std::size_t tag, int count, const auto& node) {
+          size(out_, tag);
+          for (int k = 0; k < count; ++k) size(out_, static_cast<std::size_t>(node(k) + 1));
+        });
       return;
     }
-    out_.integer(static_cast<std::int64_t>(tag));
-    for (int k = 0; k < count; ++k) out_.put(' ').integer(node(k) + 1);
-    out_.put('\n');
+    out_.items(b.members.size(), threads_, [&](TextBuffer& o, std::size_t m) {
+      with_element(m, [&](std::size_t tag, int count, const auto& node) {
+        o.integer(static_cast<std::int64_t>(tag));
+        for (int k = 0; k < count; ++k) o.put(' ').integer(node(k) + 1);
+        o.put('\n');
+      });
+    });
   }
 
   TextOutput& out_;
   const VolumeMesh& mesh_;
   const Layout& l_;
   bool bin_;
+  int threads_;
 };
 
 }  // namespace
@@ -406,7 +409,7 @@ MshWriteSummary write_msh(const VolumeMesh& mesh, const std::filesystem::path& p
   const Layout layout = plan(mesh);
   AtomicFile file(path);
   TextOutput out(file.temporary(), path);
-  MshSections sections(out, mesh, layout, options.binary);
+  MshSections sections(out, mesh, layout, options.binary, options.threads);
   sections.header();
   sections.physical_names();
   sections.entities();

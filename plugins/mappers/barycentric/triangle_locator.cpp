@@ -7,6 +7,15 @@
 namespace basinmesh::mapping {
 
 TriangleLocator::TriangleLocator(const UnfoldedHorizon& horizon) : h_(horizon) {
+  frames_.reserve(h_.triangles.size());
+  for (const auto& t : h_.triangles) {
+    const Vec2& a = h_.uv[t[0]];
+    const double bx = h_.uv[t[1]][0] - a[0], by = h_.uv[t[1]][1] - a[1];
+    const double cx = h_.uv[t[2]][0] - a[0], cy = h_.uv[t[2]][1] - a[1];
+    const double d = bx * cy - by * cx;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();  // a degenerate triangle is never located
+    frames_.push_back({a, d != 0 ? std::array{cy / d, -cx / d, -by / d, bx / d} : std::array{kNaN, kNaN, kNaN, kNaN}});
+  }
   double x1 = -std::numeric_limits<double>::max(), y1 = x1;
   x0_ = y0_ = std::numeric_limits<double>::max();
   for (const auto& p : h_.uv) {
@@ -45,12 +54,10 @@ TriangleLocator::TriangleLocator(const UnfoldedHorizon& horizon) : h_(horizon) {
 }
 
 std::array<double, 3> TriangleLocator::barycentric(std::size_t t, const Vec2& p) const {
-  const Vec2& a = h_.uv[h_.triangles[t][0]];
-  const Vec2& b = h_.uv[h_.triangles[t][1]];
-  const Vec2& c = h_.uv[h_.triangles[t][2]];
-  const double d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-  const double l1 = ((p[0] - a[0]) * (c[1] - a[1]) - (p[1] - a[1]) * (c[0] - a[0])) / d;
-  const double l2 = ((b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])) / d;
+  const Frame& f = frames_[t];
+  const double x = p[0] - f.a[0], y = p[1] - f.a[1];
+  const double l1 = f.inverse[0] * x + f.inverse[1] * y;
+  const double l2 = f.inverse[2] * x + f.inverse[3] * y;
   return {1.0 - l1 - l2, l1, l2};
 }
 

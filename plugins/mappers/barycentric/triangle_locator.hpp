@@ -26,7 +26,14 @@ class TriangleLocator {
   [[nodiscard]] Vec3 position(std::size_t triangle, const Vec2& p) const;
 
  private:
+  // Per triangle: its first corner a and the inverse of [b - a, c - a], so that a point's barycentric
+  // weights are two products away (a located point tries a dozen triangles).
+  struct Frame {
+    Vec2 a;
+    std::array<double, 4> inverse;
+  };
   const UnfoldedHorizon& h_;
+  std::vector<Frame> frames_;
   double x0_ = 0, y0_ = 0, cell_ = 1;
   std::size_t nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> start_, items_;  // bucket b holds items_[start_[b] .. start_[b+1])

@@ -27,8 +27,8 @@ namespace basinmesh::matching {
 namespace {
 
 using plane::cross;
-// The grid-follow solve's relative residual: its nodes are within 1e-10 of a cell of a direct solve's.
-constexpr double kFollowTolerance = 1e-12;
+// The grid-follow solve's relative residual: its nodes are within 1e-8 of a cell of a direct solve's.
+constexpr double kFollowTolerance = 1e-10;
 constexpr auto dist = plane::distance;
 
 struct Crossing {

@@ -52,6 +52,24 @@ TEST_F(Msh, MixedMeshRoundTripsBitForBit) {
   EXPECT_EQ(files(), std::set<std::string>{"mixed.msh"});
 }
 
+// Nodes and elements are formatted in chunks of 32768 side by side: the bytes do not depend on the thread
+// count, and the file reads back as the mesh.
+TEST_F(Msh, SameBytesWhateverTheThreadCount) {
+  const auto mesh = test::hex_block(40, 30, 30);  // 36000 hexahedra, 39401 nodes: more than one chunk
+  std::string first;
+  for (const int threads : {1, 2, 3}) {
+    MshWriteOptions options;
+    options.threads = threads;
+    write_msh(mesh, dir_ / "block.msh", options);
+    const auto text = test::contents(dir_ / "block.msh");
+    if (threads == 1) {
+      first = text;
+      test::expect_same_mesh(read_msh(dir_ / "block.msh"), mesh);
+    }
+    EXPECT_EQ(text, first) << threads << " threads";
+  }
+}
+
 TEST_F(Msh, BlocksRoundTrip) {
   for (const auto& mesh : {test::hex_block(4, 3, 2), test::tetrahedralize(test::hex_block(3, 2, 2))}) {
     write_msh(mesh, dir_ / "block.msh");
