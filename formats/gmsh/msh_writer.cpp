@@ -98,8 +98,8 @@ int type_rank(int gmsh) { return gmsh - msh::kTetrahedron; }  // 4 5 6 7 -> 0 1 
 
 // `count` entries from the array, then `padding` entries of NaN (face elements: meshio wants every
 // element to have a value).
-void write_data(TextOutput& out, bool in_binary, const char* section, const NamedArray& a, std::size_t count,
-                std::size_t padding = 0) {
+void write_data(TextOutput& out, bool in_binary, int threads, const char* section, const NamedArray& a,
+                std::size_t count, std::size_t padding = 0) {
   out.text("$").text(section).text("\n1\n").text(quoted(a.name, "array name")).text("\n1\n0\n3\n0\n");
   out.integer(a.components).put('\n').integer(static_cast<std::int64_t>(count + padding)).put('\n');
   const auto n = static_cast<std::size_t>(a.components);
@@ -112,16 +112,15 @@ void write_data(TextOutput& out, bool in_binary, const char* section, const Name
     out.text("\n$End").text(section).put('\n');
     return;
   }
-  for (std::size_t i = 0; i < count; ++i) {
-    out.integer(static_cast<std::int64_t>(i + 1));
-    for (std::size_t k = 0; k < n; ++k) out.put(' ').real(a.values[i * n + k]);
-    out.put('\n');
-  }
-  for (std::size_t i = count; i < count + padding; ++i) {
-    out.integer(static_cast<std::int64_t>(i + 1));
-    for (std::size_t k = 0; k < n; ++k) out.text(" nan");
-    out.put('\n');
-  }
+  out.items(count + padding, threads, [&](TextBuffer& o, std::size_t i) {
+    o.integer(static_cast<std::int64_t>(i + 1));
+    for (std::size_t k = 0; k < n; ++k)
+      if (i < count)
+        o.put(' ').real(a.values[i * n + k]);
+      else
+        o.text(" nan");
+    o.put('\n');
+  });
   out.text("$End").text(section).put('\n');
 }
 
@@ -154,9 +153,15 @@ void plan_volumes(const VolumeMesh& mesh, Layout& l) {
     for (std::size_t c = 0; c < cells; ++c)
       if (!std::isfinite(l.layer->values[c]))
         invalid("cell " + std::to_string(c) + " has the layer " + shortest(l.layer->values[c]));
-    l.layers = l.layer->values;
-    std::sort(l.layers.begin(), l.layers.end());
-    l.layers.erase(std::unique(l.layers.begin(), l.layers.end()), l.layers.end());
+    // The distinct values, ascending: a few, in long runs of cells (not a sort of every cell's value).
+    double last = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t c = 0; c < cells; ++c) {
+      const double v = l.layer->values[c];
+      if (v == last) continue;
+      last = v;
+      const auto at = std::lower_bound(l.layers.begin(), l.layers.end(), v);
+      if (at == l.layers.end() || *at != v) l.layers.insert(at, v);
+    }
   }
   l.volumes = cells == 0 ? 0 : (l.layer ? l.layers.size() : 1);
   for (double v : l.layers) l.volume_names.push_back("layer_" + shortest(v));
@@ -329,9 +334,9 @@ class MshSections {
   void data() {
     const std::size_t points = mesh_.point_count(), cells = mesh_.cell_count();
     if (points > 0)
-      for (const auto& a : mesh_.point_data) write_data(out_, bin_, "NodeData", a, points);
+      for (const auto& a : mesh_.point_data) write_data(out_, bin_, threads_, "NodeData", a, points);
     for (const auto& a : mesh_.cell_data)
-      if (&a != l_.layer && cells > 0) write_data(out_, bin_, "ElementData", a, cells, face_count(mesh_));
+      if (&a != l_.layer && cells > 0) write_data(out_, bin_, threads_, "ElementData", a, cells, face_count(mesh_));
   }
 
  private:

@@ -4,10 +4,13 @@
 // written in large chunks with stdio. Errors name the file the user asked for.
 #include <basinmesh/parallel.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,28 +18,43 @@
 namespace basinmesh {
 
 // The same numbers as TextOutput's, into memory: a chunk of a file formatted on its own thread.
-class TextBuffer {
+class alignas(64) TextBuffer {  // a cache line each: the buffers of one batch are written side by side
  public:
   TextBuffer& text(std::string_view s) {
-    data_.append(s);
+    std::memcpy(room(s.size()), s.data(), s.size());
+    used_ += s.size();
     return *this;
   }
   TextBuffer& put(char c) {
-    data_.push_back(c);
+    *room(1) = c;
+    ++used_;
     return *this;
   }
   TextBuffer& integer(std::int64_t v) { return number(v); }
   TextBuffer& real(double v) { return number(v); }
-  [[nodiscard]] std::string_view view() const { return data_; }
-  void clear() { data_.clear(); }
+  [[nodiscard]] std::string_view view() const { return {data_.get(), used_}; }
+  void clear() { used_ = 0; }
 
  private:
+  // Where the next n bytes go: the digits are written in place, and the memory is kept for the next chunk.
+  char* room(std::size_t n) {
+    if (used_ + n > capacity_) {
+      const std::size_t capacity = std::max(2 * capacity_, used_ + n + (std::size_t{1} << 16U));
+      auto grown = std::make_unique_for_overwrite<char[]>(capacity);
+      if (used_ > 0) std::memcpy(grown.get(), data_.get(), used_);
+      data_ = std::move(grown);
+      capacity_ = capacity;
+    }
+    return data_.get() + used_;
+  }
   template <class T>
   TextBuffer& number(T v) {
-    char digits[32];
-    return text(std::string_view(digits, static_cast<std::size_t>(std::to_chars(digits, digits + 32, v).ptr - digits)));
+    char* begin = room(32);
+    used_ += static_cast<std::size_t>(std::to_chars(begin, begin + 32, v).ptr - begin);
+    return *this;
   }
-  std::string data_;
+  std::unique_ptr<char[]> data_;
+  std::size_t capacity_ = 0, used_ = 0;
 };
 
 class TextOutput {
@@ -63,7 +81,8 @@ class TextOutput {
   TextOutput& items(std::size_t n, int threads, const Format& format) {
     constexpr std::size_t kChunk = std::size_t{1} << 15U;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    std::vector<TextBuffer> batch(2 * static_cast<std::size_t>(std::max(threads, 1)));
+    std::vector<TextBuffer>& batch = batch_;
+    batch.resize(2 * static_cast<std::size_t>(std::max(threads, 1)));
     for (std::size_t first = 0; first < chunks; first += batch.size()) {
       const std::size_t count = std::min(batch.size(), chunks - first);
       parallel_for(count, threads, [&](std::size_t k) {
@@ -92,6 +111,7 @@ class TextOutput {
   std::string buffer_;
   std::size_t used_ = 0;
   std::uint64_t flushed_ = 0;
+  std::vector<TextBuffer> batch_;  // items()' chunks, kept from one call to the next
 };
 
 }  // namespace basinmesh
