@@ -252,6 +252,18 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<CavityFacet>& fac
     if (!(scaled_jacobian(CellType::tetra, corner) > kFlat))
       throw TetgenFailed("tetgen left a flat tetrahedron in the fault bands");
   }
+  // A facet shared with a cell must come back without a point of TetGen's on it: the cell's face would meet a
+  // split one (a hanging node, an open seam). -Y forbids that on the outer surface; a facet TetGen takes for an
+  // inner one (modelA5 at 126 a side, max_angle 170) it may split.
+  const auto given = static_cast<MeshIndex>(out.ids.size());
+  for (std::size_t t = 0; t < out.faces.marker.size(); ++t) {
+    const std::int64_t marker = out.faces.marker[t];
+    if (marker < 1 || static_cast<std::size_t>(marker) > out.facets.size()) continue;
+    if (facets[out.facets[static_cast<std::size_t>(marker - 1)]].tag >= 0) continue;
+    for (std::size_t c = 0; c < 3; ++c)
+      if (out.faces.connectivity[3 * t + c] >= given)
+        throw TetgenFailed("tetgen put a point of its own on a face the fault bands share with a cell");
+  }
   return out;
 }
 

@@ -16,7 +16,8 @@ class TetgenFiller final : public Stage {
             "side. The box sides' polygons go in as our own triangles (ear clipping in their plane); a part "
             "TetGen fails on (TetGen 1.5.0 can assert in its boundary recovery) is meshed again with tighter "
             "coplanarity tolerances, then layer by layer, then from the polygons as TetGen cuts them (given ten "
-            "times what the first attempts took, at least 60 s: TetGen 1.5.0 can hang there). Each "
+            "times what the first attempts took, at least 60 s: TetGen 1.5.0 can hang there); an output with a point "
+            "of TetGen's on a face shared with a cell (a hanging node) counts as a failure. Each "
             "tetrahedron takes the layer and fault block of the horizon facet above its region; a flat one "
             "(scaled Jacobian <= 1e-12) in TetGen's output, an inverted one, or one on the same side of a face "
             "as the cell beside it is refused, writing nothing. A mesh without cavities passes through.")
