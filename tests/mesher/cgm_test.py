@@ -509,17 +509,27 @@ class FaultBands(TempDirTestCase):
             report = self.check(out, BOX_VOLUME, 1e-3)
             self.assertGreater(report["scaled_jacobian"]["hexahedron"]["min"], 0.95, cells)
 
-    def test_bands_model_a5_a_face_tetgen_splits_is_filled_again(self):
-        """modelA5 at 126 cells a side with max_angle 170: TetGen, given our triangles, put a point of its own
-        on a face the bands share with a pyramid (-Y keeps only what it takes for the outer surface), which left
-        7 hanging nodes and an open seam that every cell check passed. The filler refuses that output and fills
-        the part again from the box sides' polygons: valid, conforming, the box volume."""
+    def test_bands_model_a5_wider_angle_then_a_face_tetgen_splits_is_filled_again(self):
+        """modelA5 at 126 cells a side: with max_angle 160 fault f1's chain keeps a gap on box_top after 8 grid
+        lines inserted; the matcher warns and matches again with max_angle 170 (wider_angles). Then TetGen, given
+        our triangles, put a point of its own on a face the bands share with a pyramid (-Y keeps only what it takes
+        for the outer surface), which left 7 hanging nodes and an open seam that every cell check passed; the
+        filler refuses that output and fills the part again from the box sides' polygons: valid, conforming, the
+        box volume. Without wider angles the run is refused at the gap, writing nothing."""
         out = self.tmp / "a5-126.vtu"
-        r = subprocess.run([BIN, "mesh", str(self.ringmesh("modelA5")), str(out), "--set", "grid.cells=[126,126]",
-                            "--set", "match.max_angle=170"], capture_output=True, text=True)
+        mesh = [BIN, "mesh", str(self.ringmesh("modelA5")), str(out), "--set", "grid.cells=[126,126]"]
+        r = subprocess.run(mesh, capture_output=True, text=True)
         self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("fault f1 leaves a gap between matched nodes (45,50) and (42,51)", r.stderr)
+        self.assertIn("matched again with max_angle 170 (flatter quads)", r.stderr)
         self.assertIn("1 parts TetGen failed on filled again from the box sides' polygons", r.stderr)
         self.check(out, BOX_VOLUME, 1e-3)
+        out.unlink()
+        r = subprocess.run(mesh + ["--set", "match.wider_angles=[]"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("stage 'match' (matchers.nearest) failed: horizon box_top: fault f1 leaves a gap between "
+                      "matched nodes (45,50) and (42,51)", r.stderr)
+        self.assertFalse(out.exists())
 
     def test_bands_orthogonality_optimizer(self):
         """optimizers.orthogonality (Pironneau's steepest descent, docs/REFERENCES.md, with the Armijo rule) between map and

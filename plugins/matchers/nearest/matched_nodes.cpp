@@ -859,9 +859,8 @@ GridStack match_fault_paths(const GridStack& grids, const MatchSettings& setting
       }
     } catch (const TooFewNodes& few) {
       if (round == settings.max_refinements)
-        throw std::invalid_argument(
-            std::string(few.what()) +
-            (round > 0 ? " (after " + std::to_string(2 * round) + " grid lines inserted)" : ""));
+        throw ChainGap(std::string(few.what()) +
+                       (round > 0 ? " (after " + std::to_string(2 * round) + " grid lines inserted)" : ""));
       wish = Refinement{few.horizon, few.at};
     }
     const auto [i, j] = cell_containing(base, wish->horizon, wish->at);

@@ -23,6 +23,11 @@ struct SharedChainsFold : std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// A fault's chain still has a gap after every refinement: a larger max_angle may close it.
+struct ChainGap : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 struct MatchReport {
   std::size_t moved = 0;    // node moves, summed over horizons
   std::size_t refused = 0;  // crossings where neither end could move
@@ -31,8 +36,8 @@ struct MatchReport {
   std::size_t refined = 0;    // grid lines inserted, on every horizon
 };
 
-// Throws std::invalid_argument when a fault's chain has a gap, naming where, that refining the
-// grid there max_refinements times did not close.
+// Throws ChainGap when a fault's chain has a gap, naming where, that refining the grid there
+// max_refinements times did not close.
 GridStack match_fault_paths(const GridStack& grids, const MatchSettings& settings, MatchReport& report);
 
 }  // namespace basinmesh::matching

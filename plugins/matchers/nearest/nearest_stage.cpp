@@ -1,7 +1,12 @@
 // matchers.nearest: grid nodes moved onto the fault paths (the matched-node method).
 #include "matched_nodes.hpp"
 
+#include <basinmesh/json_writer.hpp>
 #include <basinmesh/plugin.hpp>
+
+#include <algorithm>
+#include <optional>
+#include <vector>
 
 namespace basinmesh::matching {
 
@@ -39,6 +44,10 @@ class NearestMatcher final : public Stage {
         .param<double>("max_angle", 160.0, "largest quad angle a move may make (the smallest is 180 minus it)")
         .range(100, 179)
         .unit("deg")
+        .param<std::vector<double>>("wider_angles", std::vector<double>{170.0, 175.0},
+                                    "larger max_angle values tried in turn, with a warning, where a fault's chain "
+                                    "still has a gap after the refinements (empty: refuse at max_angle)")
+        .unit("deg")
         .param<std::int64_t>("max_refinements", 4,
                              "rounds of local refinement: where a fault finds too few grid nodes (a gap in its "
                              "chain, a junction no node can reach), a column and a row are inserted through that "
@@ -55,7 +64,7 @@ class NearestMatcher final : public Stage {
     settings.threads = ctx.threads();
     MatchReport report;
     const auto& in = *ctx.in<GridStack>("grids");
-    auto grids = [&] {
+    auto match = [&] {
       try {
         return match_fault_paths(in, settings, report);
       } catch (const SharedChainsFold& fold) {
@@ -65,7 +74,24 @@ class NearestMatcher final : public Stage {
         report = {};
         return match_fault_paths(in, settings, report);
       }
-    }();
+    };
+    // max_angle, then each wider angle in turn while a chain keeps a gap.
+    std::vector<double> angles{settings.max_angle};
+    for (const double a : ctx.params().reals("wider_angles"))
+      if (a > angles.back()) angles.push_back(std::min(a, 179.0));
+    std::optional<GridStack> matched;
+    for (std::size_t t = 0; !matched; ++t) {
+      settings.max_angle = angles[t];
+      try {
+        matched = match();
+      } catch (const ChainGap& gap) {
+        if (t + 1 == angles.size()) throw;
+        ctx.warn(std::string(gap.what()) + "; matched again with max_angle " + JsonWriter::number(angles[t + 1]) +
+                 " (flatter quads)");
+        report = {};
+      }
+    }
+    GridStack& grids = *matched;
     ctx.info(std::to_string(report.moved) + " nodes moved onto fault paths, " + std::to_string(report.refused) +
              " crossings refused, " + std::to_string(report.diagonals) + " quads cut along a diagonal, " +
              std::to_string(report.refined) + " grid lines inserted (refined)" +
