@@ -27,9 +27,9 @@ for t in $targets; do
   [ -d "$corpus" ] || corpus=$root/tests/corpus/${format%%_*}  # irap_binary, irap_ascii -> irap
   [ -d "$corpus" ] && seeds+=("$corpus")
   if [ -f "$corpus/cases.yaml" ]; then  # a corpus of cases in one file: each case a seed file
-    mkdir -p "$work/$format-seeds"
-    python3 "$root/tests/corpus/write_cases.py" "$corpus/cases.yaml" "$work/$format-seeds"
-    seeds=("$work/$format-seeds")
+    mkdir -p "$work/seeds-$format"
+    python3 "$root/tests/corpus/write_cases.py" "$corpus/cases.yaml" "$work/seeds-$format"
+    seeds=("$work/seeds-$format")
   fi
   [ -f "$root/tests/fuzz/$format.seeds" ] && while read -r s; do
     [ -e "$root/../shared/$s" ] && cp "$root/../shared/$s" "$work/$format/"
