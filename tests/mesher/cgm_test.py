@@ -512,10 +512,10 @@ class FaultBands(TempDirTestCase):
     def test_bands_model_a5_wider_angle_then_a_face_tetgen_splits_is_filled_again(self):
         """modelA5 at 126 cells a side: with max_angle 160 fault f1's chain keeps a gap on box_top after 8 grid
         lines inserted; the matcher warns and matches again with max_angle 170 (wider_angles). Then TetGen, given
-        our triangles, put a point of its own on a face the bands share with a pyramid (-Y keeps only what it takes
-        for the outer surface), which left 7 hanging nodes and an open seam that every cell check passed; the
-        filler refuses that output and fills the part again from the box sides' polygons: valid, conforming, the
-        box volume. Without wider angles the run is refused at the gap, writing nothing."""
+        our triangles, put a point of its own on a face the bands share with a pyramid despite -Y, which left 7
+        hanging nodes and an open seam that every cell check passed; the filler refuses that output and fills the
+        part again from the box sides' polygons: valid, conforming, the box volume. Without wider angles the run is
+        refused at the gap, writing nothing."""
         out = self.tmp / "a5-126.vtu"
         mesh = [BIN, "mesh", str(self.ringmesh("modelA5")), str(out), "--set", "grid.cells=[126,126]"]
         r = subprocess.run(mesh, capture_output=True, text=True)

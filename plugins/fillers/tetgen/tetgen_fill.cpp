@@ -253,8 +253,7 @@ PartOutput mesh_part(const VolumeMesh& mesh, const std::vector<CavityFacet>& fac
       throw TetgenFailed("tetgen left a flat tetrahedron in the fault bands");
   }
   // A facet shared with a cell must come back without a point of TetGen's on it: the cell's face would meet a
-  // split one (a hanging node, an open seam). -Y forbids that on the outer surface; a facet TetGen takes for an
-  // inner one (modelA5 at 126 a side, max_angle 170) it may split.
+  // split one (a hanging node, an open seam). TetGen 1.5.0 did that despite -Y on modelA5 at 126 cells a side.
   const auto given = static_cast<MeshIndex>(out.ids.size());
   for (std::size_t t = 0; t < out.faces.marker.size(); ++t) {
     const std::int64_t marker = out.faces.marker[t];
