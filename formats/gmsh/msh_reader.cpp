@@ -3,6 +3,8 @@
 #include "msh.hpp"
 #include "msh_elements.hpp"
 
+#include <basinmesh/strings.hpp>
+
 #include <text_scanner.hpp>
 
 #include <algorithm>
@@ -849,9 +851,7 @@ Identification identify_msh(const std::filesystem::path& path, std::string_view 
   if (head.starts_with("\xEF\xBB\xBF")) head.remove_prefix(3);
   const auto start = head.find_first_not_of(" \t\r\n");
   if (start != std::string_view::npos && head.substr(start).starts_with("$MeshFormat")) return Identification::yes;
-  auto ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto ext = lower_extension(path);
   return ext == ".msh" ? Identification::unknown : Identification::no;
 }
 

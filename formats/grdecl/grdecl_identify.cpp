@@ -1,5 +1,7 @@
 #include "grdecl_identify.hpp"
 
+#include <basinmesh/strings.hpp>
+
 #include <algorithm>
 #include <array>
 #include <string>
@@ -7,9 +9,7 @@
 namespace basinmesh::grdecl {
 
 Identification identify(const std::filesystem::path& path, std::string_view head) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  const bool known = ext == ".grdecl";
+  const bool known = lower_extension(path) == ".grdecl";
   static constexpr std::array<std::string_view, 16> keywords = {
       "SPECGRID", "DIMENS",   "COORD",   "ZCORN",  "ACTNUM",   "FAULTS", "MAPAXES", "MAPUNITS",
       "GRIDUNIT", "GDORIENT", "INCLUDE", "NOECHO", "COORDSYS", "GRID",   "PINCH",   "ECHO"};

@@ -2,6 +2,8 @@
 #include "openmesh_capture.hpp"
 #include "surface_files.hpp"
 
+#include <basinmesh/strings.hpp>
+
 #include <text_scanner.hpp>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -20,13 +22,6 @@ namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& message) {
   throw std::runtime_error(path.string() + ": " + message);
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-  auto ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
 }
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }

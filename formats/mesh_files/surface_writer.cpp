@@ -3,6 +3,7 @@
 #include "text_output.hpp"
 
 #include <basinmesh/atomic_file.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <algorithm>
 #include <array>
@@ -51,9 +52,7 @@ bool fits_float(double v) {
 }  // namespace
 
 SurfaceWriteSummary write_surface(const BasinModel& model, const std::filesystem::path& path, const std::string& name) {
-  auto ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto ext = lower_extension(path);
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl")
     throw std::invalid_argument("a surface file is .obj, .off, .ply or .stl, not '" + path.filename().string() + "'");
   const auto& s = pick(model, name);

@@ -5,6 +5,7 @@
 #include "text_output.hpp"
 
 #include <basinmesh/atomic_file.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -25,9 +26,7 @@ std::vector<std::int64_t> plc_points(const VolumeMesh& surface) {
 TetgenPlcSummary write_tetgen_plc(const VolumeMesh& surface, const std::filesystem::path& path,
                                   const TetgenPlcOptions& options) {
   check_volume_mesh(surface);
-  auto ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto ext = lower_extension(path);
   if (ext != ".poly" && ext != ".smesh")
     throw std::invalid_argument("a TetGen PLC is a .poly or a .smesh file, not '" + path.filename().string() + "'");
   const bool poly = ext == ".poly";

@@ -3,6 +3,8 @@
 #include "tetgen.hpp"
 #include "tetgen_files.hpp"
 
+#include <basinmesh/strings.hpp>
+
 #include <text_scanner.hpp>
 
 #include <algorithm>
@@ -151,13 +153,6 @@ std::int64_t node_ref(DataLines& in, const TetgenNodes& nodes, std::string_view 
             ", but the .node file numbers its " + std::to_string(n) + " nodes from " +
             std::to_string(nodes.first_index) + " to " + std::to_string(nodes.first_index + n - 1));
   return *v - nodes.first_index;
-}
-
-std::string lower_extension(const std::filesystem::path& path) {
-  auto ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "text_output.hpp"
 
 #include <basinmesh/atomic_file.hpp>
+#include <basinmesh/strings.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -15,9 +16,7 @@
 namespace basinmesh {
 
 std::filesystem::path tetgen_stem(const std::filesystem::path& path) {
-  auto ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const auto ext = lower_extension(path);
   if (ext == ".node" || ext == ".ele" || ext == ".face") return std::filesystem::path(path).replace_extension();
   return path;
 }

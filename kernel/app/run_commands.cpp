@@ -124,13 +124,6 @@ int run_parsed_workflow(const Workflow& wf, Diagnostics& diags, const po::variab
 
 // The reader that recognises IN and has an output of type `type` (any output when empty): one that says
 // "yes" wins over one that says "unknown" but knows the extension. Null, and said why, when none does.
-// A path's extension in lower case, with its dot.
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
 const Registry::Entry* pick_reader(const Session& session, const std::filesystem::path& in, std::string_view type,
                                    const std::string& command) {
   std::string head(4096, '\0');
