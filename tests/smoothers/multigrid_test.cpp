@@ -3,6 +3,7 @@
 // non-square grids, a bounded number of iterations, and the same bytes run twice.
 #include "horizon_system.hpp"
 #include "jittered_grid.hpp"
+#include "stencil_matrix.hpp"
 #include "structured_multigrid.hpp"
 
 #include <gtest/gtest.h>
@@ -109,6 +110,31 @@ TEST(Multigrid, ScatteredFixedNodes) {
   GridField check = a.field();
   const Pair rr = residual(a, b, x, check), bb = squared_norms(a, b);
   for (int c = 0; c < 2; ++c) EXPECT_LE(std::sqrt(rr[c] / bb[c]), 1e-8);
+}
+
+// The direct solve that backs up the multigrid (stencil_matrix.hpp): the same solution on a symmetric system
+// with interior fixed nodes, fixed nodes left as they were, and a refusal of a matrix it cannot factorise.
+TEST(StencilMatrix, LdltAgreesWithTheMultigrid) {
+  const GridStack grids = testing::jittered_grid(45, 38, 0.3, true);
+  SmoothSettings settings;
+  settings.weights = Weights::uniform;
+  const HorizonSystem system = horizon_system(grids, grids.horizons[0], settings);
+  const StencilMatrix m = stencil_matrix(system.stencil);
+  EXPECT_EQ(m.node.size(), system.unknowns);
+  ASSERT_TRUE(system.symmetric);
+  EXPECT_EQ((m.a - Eigen::SparseMatrix<double>(m.a.transpose())).norm(), 0.0);
+  GridField direct = system.start, mg = system.start;
+  ASSERT_TRUE(solve_ldlt(system.stencil, system.rhs, direct));
+  ASSERT_TRUE(solve_multigrid(system.stencil, system.rhs, mg, {1e-12}).converged);
+  EXPECT_LT(difference(grids, direct, mg), 1e-9);
+  std::size_t moved = 0;
+  for (std::size_t v = 0; v < system.stencil.size(); ++v)
+    moved += !system.stencil.free[v] && direct[v] != system.start[v];
+  EXPECT_EQ(moved, 0U);
+  GridStencil zero = system.stencil;  // a free row with no coefficient: singular
+  zero.a[m.node.front()] = {};
+  GridField x = system.start;
+  EXPECT_FALSE(solve_ldlt(zero, system.rhs, x));
 }
 
 TEST(Multigrid, SameBytesRunTwice) {

@@ -7,10 +7,8 @@
 #include <basinmesh/data/plane.hpp>
 #include <basinmesh/parallel.hpp>
 
+#include <stencil_matrix.hpp>
 #include <structured_multigrid.hpp>
-
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
@@ -468,36 +466,6 @@ smoothing::GridStencil follow_stencil(const GridStack& grids, const HorizonGrid&
   return a;
 }
 
-// The sparse direct solve of the same system, where the multigrid does not converge.
-void solve_direct(const smoothing::GridStencil& a, const smoothing::GridField& b, smoothing::GridField& x,
-                  const std::string& where) {
-  std::vector<std::int64_t> unknown(a.size(), -1);
-  std::vector<std::size_t> node;
-  for (std::size_t s = 0; s < a.size(); ++s)
-    if (a.free[s]) {
-      unknown[s] = static_cast<std::int64_t>(node.size());
-      node.push_back(s);
-    }
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixXd rhs(static_cast<Eigen::Index>(node.size()), 2);
-  for (std::size_t u = 0; u < node.size(); ++u) {
-    const std::size_t s = node[u];
-    entries.emplace_back(u, u, a.a[s][0]);
-    for (int d = 0; d < 8; ++d)
-      if (a.a[s][1 + d] != 0)
-        entries.emplace_back(u, unknown[s + static_cast<std::size_t>(a.offset(d))], a.a[s][1 + d]);
-    for (int c = 0; c < 2; ++c) rhs(static_cast<Eigen::Index>(u), c) = b[s][c];
-  }
-  const auto n = static_cast<Eigen::Index>(node.size());
-  Eigen::SparseMatrix<double> m(n, n);
-  m.setFromTriplets(entries.begin(), entries.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(m);
-  if (ldlt.info() != Eigen::Success) throw std::runtime_error(where + ": the grid-follow system is singular");
-  const Eigen::MatrixXd solution = ldlt.solve(rhs);
-  for (std::size_t u = 0; u < node.size(); ++u)
-    for (int c = 0; c < 2; ++c) x[node[u]][c] = solution(static_cast<Eigen::Index>(u), c);
-}
-
 void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, HorizonGrid& g, const std::string& where,
                         const smoothing::GridStencil& stencil) {
   const std::uint32_t ni = grids.ni, nj = grids.nj;
@@ -559,31 +527,25 @@ void follow_moved_nodes(const GridStack& grids, const HorizonGrid& coons, Horizo
   // Interior: Laplace of the displacement, fixed on the border and the fault chains, by the structured
   // multigrid: its time grows linearly with the nodes, a sparse factorisation's faster.
   smoothing::GridField b = stencil.field(), x = stencil.field();
-  bool any = false;
   for (std::uint32_t j = 1; j + 1 < nj; ++j)
     for (std::uint32_t i = 1; i + 1 < ni; ++i) {
       const std::size_t s = stencil.at(i, j);
       if (!stencil.free[s]) continue;
-      any = true;
       const std::size_t v = grids.node(i, j);
       for (const std::size_t w : {v - 1, v + 1, v - ni, v + ni})
         if (g.flags[w] & (kBorder | kFaultPath))
           for (int d = 0; d < 2; ++d) b[s][d] += g.uv[w][d] - coons.uv[w][d];
     }
-  if (any) {
-    smoothing::MultigridSettings settings;
-    settings.tolerance = kFollowTolerance;
-    if (!smoothing::solve_multigrid(stencil, b, x, settings).converged) {
-      x = stencil.field();
-      solve_direct(stencil, b, x, where);
-    }
-    for (std::uint32_t j = 1; j + 1 < nj; ++j)
-      for (std::uint32_t i = 1; i + 1 < ni; ++i)
-        if (const std::size_t s = stencil.at(i, j); stencil.free[s]) {
-          const std::size_t v = grids.node(i, j);
-          g.uv[v] = {coons.uv[v][0] + x[s][0], coons.uv[v][1] + x[s][1]};
-        }
-  }
+  smoothing::MultigridSettings settings;
+  settings.tolerance = kFollowTolerance;
+  if (!smoothing::solve_multigrid(stencil, b, x, settings).converged && !smoothing::solve_ldlt(stencil, b, x))
+    throw std::runtime_error(where + ": the grid-follow system is singular");
+  for (std::uint32_t j = 1; j + 1 < nj; ++j)
+    for (std::uint32_t i = 1; i + 1 < ni; ++i)
+      if (const std::size_t s = stencil.at(i, j); stencil.free[s]) {
+        const std::size_t v = grids.node(i, j);
+        g.uv[v] = {coons.uv[v][0] + x[s][0], coons.uv[v][1] + x[s][1]};
+      }
   for (std::uint32_t j = 0; j + 1 < nj; ++j)
     for (std::uint32_t i = 0; i + 1 < ni; ++i) {
       const std::array<const Vec2*, 4> c{&g.uv[grids.node(i, j)], &g.uv[grids.node(i + 1, j)],

@@ -1,9 +1,9 @@
 find_package(CHOLMOD REQUIRED)  # cmake/FindCHOLMOD.cmake: the direct solver
 
 # The structured-grid multigrid, also the grid-follow solver of matchers.nearest.
-add_library(basinmesh_multigrid STATIC grid_stencil.cpp structured_multigrid.cpp)
+add_library(basinmesh_multigrid STATIC grid_stencil.cpp structured_multigrid.cpp stencil_matrix.cpp)
 target_include_directories(basinmesh_multigrid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(basinmesh_multigrid PRIVATE Eigen3::Eigen basinmesh_warnings)
+target_link_libraries(basinmesh_multigrid PUBLIC Eigen3::Eigen PRIVATE basinmesh_warnings)
 
 add_library(basinmesh_smooth_core STATIC laplacian_smoothing.cpp horizon_plan.cpp horizon_system.cpp system_solvers.cpp)
 target_include_directories(basinmesh_smooth_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 // (CHOLMOD supernodal Cholesky, or Eigen's simplicial LDLT; LU when not symmetric),
 // Gauss-Seidel (the paper's, on the stencil), incomplete-Cholesky CG and the structured multigrid.
 #include "horizon_system.hpp"
+#include "stencil_matrix.hpp"
 #include "structured_multigrid.hpp"
 
 #include <Eigen/CholmodSupport>
@@ -16,7 +17,8 @@
 namespace basinmesh::smoothing {
 namespace {
 
-// The free rows of the stencil as a sparse matrix over the unknowns, numbered row by row.
+// The free rows of the stencil as a sparse matrix over the unknowns (stencil_matrix.hpp), with the
+// right-hand side and the start in the same numbering.
 struct SparseSystem {
   Eigen::SparseMatrix<double> a;
   Eigen::MatrixXd rhs, x0;
@@ -24,32 +26,16 @@ struct SparseSystem {
 };
 
 SparseSystem sparse_system(const HorizonSystem& s) {
-  const GridStencil& st = s.stencil;
-  std::vector<std::int64_t> unknown(st.size(), -1);
-  SparseSystem out;
-  for (std::size_t v = 0; v < st.size(); ++v)
-    if (st.free[v]) {
-      unknown[v] = static_cast<std::int64_t>(out.node.size());
-      out.node.push_back(v);
-    }
+  StencilMatrix m = stencil_matrix(s.stencil);
+  SparseSystem out{std::move(m.a), {}, {}, std::move(m.node)};
   const auto n = static_cast<Eigen::Index>(out.node.size());
   out.rhs.resize(n, 2);
   out.x0.resize(n, 2);
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(out.node.size() * 9);
-  for (Eigen::Index u = 0; u < n; ++u) {
-    const std::size_t v = out.node[static_cast<std::size_t>(u)];
+  for (Eigen::Index u = 0; u < n; ++u)
     for (int c = 0; c < 2; ++c) {
-      out.rhs(u, c) = s.rhs[v][c];
-      out.x0(u, c) = s.start[v][c];
+      out.rhs(u, c) = s.rhs[out.node[static_cast<std::size_t>(u)]][c];
+      out.x0(u, c) = s.start[out.node[static_cast<std::size_t>(u)]][c];
     }
-    for (int d = 0; d < 8; ++d)
-      if (const double value = st.a[v][1 + d]; value != 0)
-        entries.emplace_back(u, unknown[v + static_cast<std::size_t>(st.offset(d))], value);
-    entries.emplace_back(u, u, st.a[v][0]);
-  }
-  out.a.resize(n, n);
-  out.a.setFromTriplets(entries.begin(), entries.end());
   return out;
 }
 
