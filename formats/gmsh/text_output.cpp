@@ -1,14 +1,13 @@
 #include "text_output.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 #include <stdexcept>
 
 namespace basinmesh {
 
 TextOutput::TextOutput(const std::filesystem::path& file, std::filesystem::path shown)
-    : file_(std::fopen(file.c_str(), "wb")), shown_(std::move(shown)), buffer_(kCapacity, '\0') {
+    : file_(std::fopen(file.c_str(), "wb")), shown_(std::move(shown)) {
   if (file_ == nullptr) fail(std::strerror(errno));
 }
 
@@ -17,41 +16,26 @@ TextOutput::~TextOutput() {
 }
 
 TextOutput& TextOutput::text(std::string_view s) {
-  if (s.size() > kCapacity) {
+  if (s.size() > kCapacity) {  // a large block goes to the file as it is
     flush();
     if (std::fwrite(s.data(), 1, s.size(), file_) != s.size()) fail(std::strerror(errno));
     flushed_ += s.size();
     return *this;
   }
-  room(s.size());
-  std::memcpy(buffer_.data() + used_, s.data(), s.size());
-  used_ += s.size();
-  return *this;
+  buffer_.text(s);
+  return flushed_when_full();
 }
 
 TextOutput& TextOutput::bytes(const void* data, std::size_t size) {
   return text(std::string_view(static_cast<const char*>(data), size));
 }
 
-TextOutput& TextOutput::integer(std::int64_t v) {
-  room(24);
-  auto* begin = buffer_.data() + used_;
-  used_ += static_cast<std::size_t>(std::to_chars(begin, begin + 24, v).ptr - begin);
-  return *this;
-}
-
-TextOutput& TextOutput::real(double v) {
-  room(32);
-  auto* begin = buffer_.data() + used_;
-  used_ += static_cast<std::size_t>(std::to_chars(begin, begin + 32, v).ptr - begin);
-  return *this;
-}
-
 void TextOutput::flush() {
-  if (used_ == 0) return;
-  if (std::fwrite(buffer_.data(), 1, used_, file_) != used_) fail(std::strerror(errno));
-  flushed_ += used_;
-  used_ = 0;
+  const std::string_view pending = buffer_.view();
+  if (pending.empty()) return;
+  if (std::fwrite(pending.data(), 1, pending.size(), file_) != pending.size()) fail(std::strerror(errno));
+  flushed_ += pending.size();
+  buffer_.clear();
 }
 
 void TextOutput::close() {

@@ -17,7 +17,7 @@
 
 namespace basinmesh {
 
-// The same numbers as TextOutput's, into memory: a chunk of a file formatted on its own thread.
+// Text and numbers into memory: TextOutput's buffer, and a chunk of a file formatted on its own thread.
 class alignas(64) TextBuffer {  // a cache line each: the buffers of one batch are written side by side
  public:
   TextBuffer& text(std::string_view s) {
@@ -33,6 +33,7 @@ class alignas(64) TextBuffer {  // a cache line each: the buffers of one batch a
   TextBuffer& integer(std::int64_t v) { return number(v); }
   TextBuffer& real(double v) { return number(v); }
   [[nodiscard]] std::string_view view() const { return {data_.get(), used_}; }
+  [[nodiscard]] std::size_t size() const { return used_; }
   void clear() { used_ = 0; }
 
  private:
@@ -67,12 +68,17 @@ class TextOutput {
 
   TextOutput& text(std::string_view s);
   TextOutput& put(char c) {
-    room(1);
-    buffer_[used_++] = c;
-    return *this;
+    buffer_.put(c);
+    return flushed_when_full();
   }
-  TextOutput& integer(std::int64_t v);
-  TextOutput& real(double v);
+  TextOutput& integer(std::int64_t v) {
+    buffer_.integer(v);
+    return flushed_when_full();
+  }
+  TextOutput& real(double v) {
+    buffer_.real(v);
+    return flushed_when_full();
+  }
   // Raw bytes of a value (binary formats).
   TextOutput& bytes(const void* data, std::size_t size);
   // Items [0, n), item i written by format(TextBuffer&, i): formatted in chunks side by side on `threads`
@@ -81,35 +87,34 @@ class TextOutput {
   TextOutput& items(std::size_t n, int threads, const Format& format) {
     constexpr std::size_t kChunk = std::size_t{1} << 15U;
     const std::size_t chunks = (n + kChunk - 1) / kChunk;
-    std::vector<TextBuffer>& batch = batch_;
-    batch.resize(2 * static_cast<std::size_t>(std::max(threads, 1)));
-    for (std::size_t first = 0; first < chunks; first += batch.size()) {
-      const std::size_t count = std::min(batch.size(), chunks - first);
+    batch_.resize(2 * static_cast<std::size_t>(std::max(threads, 1)));
+    for (std::size_t first = 0; first < chunks; first += batch_.size()) {
+      const std::size_t count = std::min(batch_.size(), chunks - first);
       parallel_for(count, threads, [&](std::size_t k) {
-        TextBuffer& b = batch[k];
+        TextBuffer& b = batch_[k];
         b.clear();
         for (std::size_t i = (first + k) * kChunk, end = std::min(n, i + kChunk); i < end; ++i) format(b, i);
       });
-      for (std::size_t k = 0; k < count; ++k) text(batch[k].view());
+      for (std::size_t k = 0; k < count; ++k) text(batch_[k].view());
     }
     return *this;
   }
-  [[nodiscard]] std::uint64_t written() const { return flushed_ + used_; }
+  [[nodiscard]] std::uint64_t written() const { return flushed_ + buffer_.size(); }
   // Flushes and closes; throws std::runtime_error when anything failed.
   void close();
 
  private:
-  static constexpr std::size_t kCapacity = std::size_t{1} << 20;
-  void room(std::size_t n) {
-    if (used_ + n > kCapacity) flush();
+  static constexpr std::size_t kCapacity = std::size_t{1} << 20;  // bytes buffered before a write
+  TextOutput& flushed_when_full() {
+    if (buffer_.size() >= kCapacity) flush();
+    return *this;
   }
   void flush();
   [[noreturn]] void fail(const std::string& what);
 
   std::FILE* file_ = nullptr;
   std::filesystem::path shown_;
-  std::string buffer_;
-  std::size_t used_ = 0;
+  TextBuffer buffer_;
   std::uint64_t flushed_ = 0;
   std::vector<TextBuffer> batch_;  // items()' chunks, kept from one call to the next
 };
