@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Writes the cases of a corpus file (tests/corpus/<format>/cases.yaml) into a folder, one file each,
-named as in the corpus: `text` is the file's content, `bytes` (base64) a binary one. Returns, and prints
-with --list, each case's path and expected message.
-    tests/corpus/write_cases.py CASES.yaml DIR [--list]"""
+named as in the corpus: `text` is the file's content, `bytes` (base64) a binary one. write_cases returns
+each case's path and expected message.
+    tests/corpus/write_cases.py CASES.yaml DIR"""
 import base64
 import os
 import sys
@@ -24,8 +24,6 @@ def write_cases(cases_yaml, folder):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (3, 4):
+    if len(sys.argv) != 3:
         sys.exit(__doc__)
-    for path, expected in write_cases(sys.argv[1], sys.argv[2]):
-        if "--list" in sys.argv:
-            print(f"{path}\t{expected}")
+    write_cases(sys.argv[1], sys.argv[2])
