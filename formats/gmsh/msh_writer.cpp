@@ -150,13 +150,11 @@ void plan_volumes(const VolumeMesh& mesh, Layout& l) {
   if (l.layer && l.layer->components != 1)
     invalid("cell array 'layer' has " + std::to_string(l.layer->components) + " components");
   if (l.layer) {
-    for (std::size_t c = 0; c < cells; ++c)
-      if (!std::isfinite(l.layer->values[c]))
-        invalid("cell " + std::to_string(c) + " has the layer " + shortest(l.layer->values[c]));
-    // The distinct values, ascending: a few, in long runs of cells (not a sort of every cell's value).
+    // Every value finite; the distinct ones, ascending: a few, in long runs of cells (not a sort of every cell's).
     double last = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t c = 0; c < cells; ++c) {
       const double v = l.layer->values[c];
+      if (!std::isfinite(v)) invalid("cell " + std::to_string(c) + " has the layer " + shortest(v));
       if (v == last) continue;
       last = v;
       const auto at = std::lower_bound(l.layers.begin(), l.layers.end(), v);
