@@ -9,7 +9,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,13 +38,6 @@ std::vector<Case> corpus() {
   return cases;
 }
 
-// The case written as a file named as it is in the corpus.
-fs::path write_case(const test::TempDir& dir, const Case& c) {
-  const fs::path path = dir / c.file;
-  std::ofstream(path, std::ios::binary) << c.content;
-  return path;
-}
-
 TEST(GocadCorpus, EveryCaseFailsWithItsExpectedMessage) {
   std::set<std::string> seen;
   for (const Case& c : corpus()) {
@@ -69,7 +61,8 @@ TEST(GocadCorpus, EveryCaseFailsWithItsExpectedMessage) {
 TEST(GocadCorpus, ReadingFromDiskNamesTheFile) {
   const test::TempDir dir("gocad-corpus");
   for (const Case& c : corpus()) {
-    const fs::path path = write_case(dir, c);
+    const fs::path path = dir / c.file;  // named as in the corpus
+    test::write_text(path, c.content);
     try {
       (void)gocad::read_gocad(path);
       ADD_FAILURE() << c.file << ": no error";
