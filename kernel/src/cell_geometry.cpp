@@ -43,9 +43,12 @@ double min_corner(const std::array<Triple, N>& corners, std::span<const Vec3> p)
   return worst;
 }
 
+// The 2-point Gauss rule on [0, 1].
+const std::array<double, 2> kGauss{0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)};
+
 // The volume of the trilinear hexahedron: x(r, s, t) = p0 + a r + b s + c t + d rs + e rt + f st + g rst
 // over the unit cube, whose det J the 2 x 2 x 2 Gauss rule integrates exactly (degree 2 in each variable).
-double hex_volume(std::span<const Vec3> p, double g0, double g1) {
+double hex_volume(std::span<const Vec3> p) {
   Vec3 a{}, b{}, c{}, d{}, e{}, f{}, g{};
   for (int k = 0; k < 3; ++k) {
     a[k] = p[1][k] - p[0][k];
@@ -57,9 +60,9 @@ double hex_volume(std::span<const Vec3> p, double g0, double g1) {
     g[k] = -p[0][k] + p[1][k] - p[2][k] + p[3][k] + p[4][k] - p[5][k] + p[6][k] - p[7][k];
   }
   double v = 0;
-  for (const double r : {g0, g1})
-    for (const double s : {g0, g1})
-      for (const double t : {g0, g1}) {
+  for (const double r : kGauss)
+    for (const double s : kGauss)
+      for (const double t : kGauss) {
         Vec3 dr{}, ds{}, dt{};
         for (int k = 0; k < 3; ++k) {
           dr[k] = a[k] + d[k] * s + e[k] * t + g[k] * s * t;
@@ -100,15 +103,13 @@ double scaled_jacobian(CellType type, std::span<const Vec3> corners) {
 }
 
 double cell_volume(CellType type, std::span<const Vec3> p) {
-  const double g0 = 0.5 - 0.5 / std::sqrt(3.0);
-  const double g1 = 0.5 + 0.5 / std::sqrt(3.0);
   switch (type) {
     case CellType::hexahedron:
-      return hex_volume(p, g0, g1);
+      return hex_volume(p);
     case CellType::wedge: {
       double v = 0;  // degree-2 triangle rule (edge midpoints) x 2-point Gauss
       for (const auto& [r, s] : std::array<std::array<double, 2>, 3>{{{0.5, 0.0}, {0.5, 0.5}, {0.0, 0.5}}})
-        for (const double t : {g0, g1}) v += wedge_det(p, r, s, t);
+        for (const double t : kGauss) v += wedge_det(p, r, s, t);
       return v / 12.0;
     }
     case CellType::tetra:
