@@ -25,11 +25,12 @@ for t in $targets; do
   seeds=()
   corpus=$root/tests/corpus/$format
   [ -d "$corpus" ] || corpus=$root/tests/corpus/${format%%_*}  # irap_binary, irap_ascii -> irap
-  [ -d "$corpus" ] && seeds+=("$corpus")
   if [ -f "$corpus/cases.yaml" ]; then  # a corpus of cases in one file: each case a seed file
     mkdir -p "$work/seeds-$format"
     python3 "$root/tests/corpus/write_cases.py" "$corpus/cases.yaml" "$work/seeds-$format"
-    seeds=("$work/seeds-$format")
+    seeds+=("$work/seeds-$format")
+  elif [ -d "$corpus" ]; then
+    seeds+=("$corpus")
   fi
   [ -f "$root/tests/fuzz/$format.seeds" ] && while read -r s; do
     [ -e "$root/../shared/$s" ] && cp "$root/../shared/$s" "$work/$format/"
