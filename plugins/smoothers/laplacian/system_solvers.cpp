@@ -27,7 +27,9 @@ struct SparseSystem {
 
 SparseSystem sparse_system(const HorizonSystem& s) {
   StencilMatrix m = stencil_matrix(s.stencil);
-  SparseSystem out{std::move(m.a), {}, {}, std::move(m.node)};
+  SparseSystem out;
+  out.a.swap(m.a);  // Eigen 3.4's sparse matrix has no move constructor
+  out.node = std::move(m.node);
   const auto n = static_cast<Eigen::Index>(out.node.size());
   out.rhs.resize(n, 2);
   out.x0.resize(n, 2);
