@@ -1,0 +1,118 @@
+#pragma once
+// An incremental Delaunay triangulation of planar points, constrained by segments.
+//
+// Triangles are counter-clockwise vertex triples; half-edge 3t + i runs from vertex i of triangle t to
+// vertex i + 1 and knows its twin. The outside of the convex hull is covered by ghost triangles, each a
+// hull edge and the vertex at infinity, so insertion outside the hull, on the hull and inside is one
+// procedure: split the triangle (or edge) holding the point, then flip every edge whose triangle's
+// (generalised) circumcircle holds it (Lawson). Segments go in afterwards by flipping the edges they
+// cross (Sloan), then the edges around them are made Delaunay again, constrained edges excepted.
+// Every decision is an exact predicate, so the result does not depend on rounding.
+#include "huge_page_allocator.hpp"
+
+#include <basinmesh/data/geometry.hpp>
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace basinmesh::delaunay {
+
+struct TriangulationReport {
+  std::size_t duplicates = 0;          // points equal to an earlier one, merged into it
+  std::size_t segment_splits = 0;      // segments cut at a point lying on them
+  std::size_t duplicate_segments = 0;  // segments given twice (or of zero length), kept once
+  bool collinear = false;              // every point on one line: no triangle
+};
+
+class Triangulation {
+ public:
+  static constexpr std::int32_t kInfinite = -1;
+  static constexpr std::int32_t kNone = -1;
+
+  // Inserts every point, in a spatially sorted randomised order. Points must be finite.
+  explicit Triangulation(std::span<const Vec2> points);
+
+  // Makes segment a-b (point ids) an edge, cut where points lie on it. Throws std::invalid_argument
+  // naming both segments when it crosses one inserted before (`id` and `other` in the message).
+  void insert_segment(std::int32_t a, std::int32_t b, std::size_t id);
+
+  [[nodiscard]] const TriangulationReport& report() const { return report_; }
+
+  // Triangle slots, ghosts included; a ghost has kInfinite among its vertices.
+  [[nodiscard]] std::size_t slot_count() const { return slots_.size() / 6; }
+  // The point (input id) half-edge e leaves from, or kInfinite.
+  [[nodiscard]] std::int32_t vertex(std::int32_t half_edge) const {
+    const std::int32_t v = vertex_at(half_edge);
+    return v == kInfinite ? kInfinite : order_[v];
+  }
+  [[nodiscard]] std::int32_t twin(std::int32_t half_edge) const { return twin_at(half_edge); }
+  [[nodiscard]] bool constrained(std::int32_t half_edge) const { return segment(half_edge) != kNone; }
+  // The segment (insert_segment's id) a constrained edge came from; kNone for the others.
+  [[nodiscard]] std::int32_t segment(std::int32_t half_edge) const {
+    return segments_.empty() ? kNone : segments_[half_edge];
+  }
+  [[nodiscard]] bool ghost(std::int32_t triangle) const {
+    return vertex_at(3 * triangle) == kInfinite || vertex_at(3 * triangle + 1) == kInfinite ||
+           vertex_at(3 * triangle + 2) == kInfinite;
+  }
+  // The real triangle holding p (any one when p is on an edge or a vertex), or kNone outside the hull.
+  [[nodiscard]] std::int32_t find(const Vec2& p) const;
+
+  static std::int32_t next(std::int32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
+  static std::int32_t prev(std::int32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }
+
+ private:
+  enum class Where : std::uint8_t { inside, on_edge, on_vertex, outside };
+  struct Location {
+    Where where;
+    std::int32_t half_edge;  // the triangle (its first half-edge), the edge, or an edge leaving the vertex
+  };
+
+  [[nodiscard]] Location locate(const Vec2& p, std::int32_t start) const;
+  [[nodiscard]] bool in_circle(std::int32_t triangle, const Vec2& p) const;
+  void insert(std::int32_t point);
+  void set_triangle(std::int32_t t, std::int32_t a, std::int32_t b, std::int32_t c);
+  std::int32_t add_triangle(std::int32_t a, std::int32_t b, std::int32_t c);
+  void link(std::int32_t e, std::int32_t f) {
+    twin_at(e) = f;
+    twin_at(f) = e;
+  }
+  void split_triangle(std::int32_t triangle, std::int32_t point);
+  void split_edge(std::int32_t half_edge, std::int32_t point);
+  // Flips the edge of half-edge e (a to b in triangle a b c, its twin in b a d): the slots then hold
+  // c a d and d b c.
+  void flip(std::int32_t e);
+  void legalize(std::int32_t point);
+  [[nodiscard]] std::int32_t find_half_edge(std::int32_t from, std::int32_t to) const;
+  using Edge = std::array<std::int32_t, 2>;
+  // The edges crossed by the segment from vertex a, and the vertex it reaches (b, or one on the way).
+  std::int32_t crossed_edges(std::int32_t a, std::int32_t b, std::size_t id, std::vector<Edge>& crossed);
+  void flip_out(std::int32_t a, std::int32_t to, std::vector<Edge>& crossed, std::vector<Edge>& created);
+  void restore_delaunay(std::vector<Edge>& edges);
+  // Marks the edge as the segment's; false (and counted) when another segment holds it already.
+  bool constrain(std::int32_t half_edge, std::int32_t segment);
+
+  // Vertex k is input point order_[k]; point p is vertex rank_[p]. Everything below uses vertex ids.
+  HugeVector<std::int32_t> order_;
+  HugeVector<std::int32_t> rank_;
+  HugeVector<Vec2> points_;
+  HugeVector<std::int32_t> merged_;
+  // Per triangle slot: its three vertices, then its three half-edges' twins (one cache line holds
+  // most of what a walk or a flip reads of a triangle).
+  HugeVector<std::int32_t> slots_;
+  std::int32_t& vertex_at(std::int32_t e) { return slots_[e + e / 3 * 3]; }
+  std::int32_t& twin_at(std::int32_t e) { return slots_[e + e / 3 * 3 + 3]; }
+  [[nodiscard]] std::int32_t vertex_at(std::int32_t e) const { return slots_[e + e / 3 * 3]; }
+  [[nodiscard]] std::int32_t twin_at(std::int32_t e) const { return slots_[e + e / 3 * 3 + 3]; }
+  HugeVector<std::int32_t> segments_;     // per half-edge once a segment is in: its segment, or kNone
+  HugeVector<std::int32_t> vertex_edge_;  // per vertex: a half-edge leaving it
+  std::vector<std::int32_t> stack_;       // edges to legalise
+  std::int32_t last_ = 0;                 // a triangle of the last inserted point: where walks start
+  mutable std::uint32_t walk_seed_ = 1;   // the walk's edge order: random, but the same every run
+  TriangulationReport report_;
+};
+
+}  // namespace basinmesh::delaunay
