@@ -5,6 +5,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
@@ -348,6 +349,18 @@ void check(const VolumeMesh& mesh) {
                                 str(mesh.face_tag_names.size()) + " face tag names");
 }
 
+// ---------------------------------------------------------------------------------------------- TriangleMesh2D
+
+void check(const TriangleMesh2D& mesh) {
+  if (mesh.points.size() % 2 != 0)
+    invalid("TriangleMesh2D", str(mesh.points.size()) + " coordinates is not x y per point");
+  if (mesh.triangles.size() % 3 != 0)
+    invalid("TriangleMesh2D", str(mesh.triangles.size()) + " point ids is not 3 per triangle");
+  check_nodes(mesh.triangles, mesh.point_count(), "triangle");
+  check_arrays(mesh.point_data, mesh.point_count(), "TriangleMesh2D point data");
+  check_arrays(mesh.cell_data, mesh.triangle_count(), "TriangleMesh2D cell data");
+}
+
 // ---------------------------------------------------------------------------------------------- files
 
 // "ERROR: In ./IO/XML/vtkXMLWriter.cxx, line 649\nvtkXMLPolyDataWriter (0x55d0c...): Error opening ..."
@@ -419,6 +432,29 @@ vtkSmartPointer<vtkUnstructuredGrid> to_unstructured_grid(const VolumeMesh& mesh
   return grid;
 }
 
+vtkSmartPointer<vtkUnstructuredGrid> to_unstructured_grid(const TriangleMesh2D& mesh) {
+  check(mesh);
+  std::vector<double> xyz(mesh.point_count() * 3, 0.0);
+  for (std::size_t i = 0; i < mesh.point_count(); ++i) {
+    xyz[3 * i] = mesh.points[2 * i];
+    xyz[3 * i + 1] = mesh.points[2 * i + 1];
+  }
+  std::vector<vtkIdType> offsets(mesh.triangle_count() + 1);
+  for (std::size_t t = 0; t < offsets.size(); ++t) offsets[t] = static_cast<vtkIdType>(3 * t);
+  const std::vector<vtkIdType> connectivity(mesh.triangles.begin(), mesh.triangles.end());
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> points;
+  points->SetData(make_points_array(xyz));
+  grid->SetPoints(points);
+  grid->SetCells(
+      make_array<vtkUnsignedCharArray>("types", std::vector<std::uint8_t>(mesh.triangle_count(), VTK_TRIANGLE)),
+      make_cells(offsets, connectivity));
+  for (const auto& a : mesh.point_data) grid->GetPointData()->AddArray(make_named_array(a));
+  for (const auto& a : mesh.cell_data) grid->GetCellData()->AddArray(make_named_array(a));
+  add_crs(grid->GetFieldData(), mesh.crs, TextArrays::bytes);
+  return grid;
+}
+
 vtkSmartPointer<vtkPolyData> to_face_polydata(const VolumeMesh& mesh) {
   check(mesh);
   // Only the points the faces use, in order of first use; mesh_point_id leads back to the VTU.
@@ -458,6 +494,14 @@ void write_vtp(const BasinModel& model, const std::filesystem::path& path) {
   AtomicFile file(path);
   vtkNew<vtkXMLPolyDataWriter> writer;
   write_xml(writer, data, file);
+  file.commit();
+}
+
+void write_vtu(const TriangleMesh2D& mesh, const std::filesystem::path& path, VtuEncoding encoding) {
+  auto grid = to_unstructured_grid(mesh);
+  AtomicFile file(path);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  write_xml(writer, grid, file, encoding);
   file.commit();
 }
 

@@ -3,6 +3,7 @@
 // (binary appended, raw, zlib, Float64 points, Int64 ids, UInt64 headers).
 // The layout of every array is described in formats/vtk/README.md.
 #include <basinmesh/data/basin_model.hpp>
+#include <basinmesh/data/triangle_mesh_2d.hpp>
 #include <basinmesh/data/volume_mesh.hpp>
 
 #include <vtkPolyData.h>
@@ -24,6 +25,10 @@ namespace basinmesh {
 // point indices, array sizes, names).
 [[nodiscard]] vtkSmartPointer<vtkUnstructuredGrid> to_unstructured_grid(const VolumeMesh& mesh);
 
+// The planar mesh's triangles (VTK type 5) at z = 0 with its point and cell arrays; its segments are
+// not written (writers.poly keeps them). Throws std::invalid_argument on an inconsistent mesh.
+[[nodiscard]] vtkSmartPointer<vtkUnstructuredGrid> to_unstructured_grid(const TriangleMesh2D& mesh);
+
 // The tagged faces of a volume mesh as polygons (`face_tag` cell array),
 // restricted to the points they use (`mesh_point_id` point array).
 [[nodiscard]] vtkSmartPointer<vtkPolyData> to_face_polydata(const VolumeMesh& mesh);
@@ -41,6 +46,8 @@ void write_vtp(const BasinModel& model, const std::filesystem::path& path);
 // Also writes faces_path(path) when the mesh has tagged faces (committed
 // before the VTU, so a VTU on disk always has its companion complete).
 void write_vtu(const VolumeMesh& mesh, const std::filesystem::path& path,
+               VtuEncoding encoding = VtuEncoding::compressed);
+void write_vtu(const TriangleMesh2D& mesh, const std::filesystem::path& path,
                VtuEncoding encoding = VtuEncoding::compressed);
 
 }  // namespace basinmesh

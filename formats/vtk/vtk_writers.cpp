@@ -1,5 +1,5 @@
-// The VTK XML writer stages: writers.vtp (every surface of a BasinModel) and
-// writers.vtu (a VolumeMesh, its tagged faces in a companion .vtp).
+// The VTK XML writer stages: writers.vtp (every surface of a BasinModel), writers.vtu (a VolumeMesh,
+// its tagged faces in a companion .vtp) and writers.vtu_2d (a planar TriangleMesh2D).
 #include "vtk_conversion.hpp"
 
 #include <basinmesh/file_stages.hpp>
@@ -69,9 +69,28 @@ std::string vtu_writer_write(RunContext& ctx, const std::filesystem::path& path)
   return message;
 }
 
+StageDescriptor vtu_2d_writer_descriptor() {
+  return FileWriter::descriptor(
+             "writers.vtu_2d", "A planar triangle mesh as VTK XML UnstructuredGrid, for ParaView",
+             "Points at z = 0, triangles (VTK type 5, counter-clockwise seen from +z), every point and cell array, "
+             "the CRS as field data; the segments are not written (writers.poly keeps them with their labels). "
+             "Arrays stored as writers.vtu stores them (`encoding`).",
+             "the .vtu file", {"VTK XML UnstructuredGrid", {".vtu"}, nullptr})
+      .input<TriangleMesh2D>("mesh", "the planar triangle mesh to write")
+      .choice_param("encoding", encodings(), VtuEncoding::compressed,
+                    "compressed: raw binary appended, zlib-compressed; appended: uncompressed; ascii: text");
+}
+
+std::string vtu_2d_writer_write(RunContext& ctx, const std::filesystem::path& path) {
+  auto mesh = ctx.in<TriangleMesh2D>("mesh");
+  write_vtu(*mesh, path, ctx.params().choice("encoding", encodings()));
+  return std::to_string(mesh->point_count()) + " points, " + std::to_string(mesh->triangle_count()) + " triangles";
+}
+
 using VtpWriter = WriterOf<vtp_writer_descriptor, vtp_writer_write>;
+using Vtu2dWriter = WriterOf<vtu_2d_writer_descriptor, vtu_2d_writer_write>;
 using VtuWriter = WriterOf<vtu_writer_descriptor, vtu_writer_write>;
 
 }  // namespace basinmesh
 
-BASINMESH_PLUGIN(vtk, "1.0", basinmesh::VtpWriter, basinmesh::VtuWriter)
+BASINMESH_PLUGIN(vtk, "1.0", basinmesh::VtpWriter, basinmesh::VtuWriter, basinmesh::Vtu2dWriter)

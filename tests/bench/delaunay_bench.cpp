@@ -1,12 +1,20 @@
 // BM_Delaunay/basinmesh/N and BM_Delaunay/cgal/N: N uniform random points in the unit square, the same
 // points for both, triangulated from scratch each iteration (the spatial sort included in both).
+// BM_BoundaryMesh/basinmesh/M and BM_BoundaryMesh/freefem/M: the unit square meshed from M points per
+// side, by triangulators.from_boundary and by FreeFEM's buildmesh (FreeFem++ run on a script, its
+// start-up and the script's parse included: about 0.1 s; skipped when FreeFem++ is not installed).
+#include "boundary_mesh.hpp"
+#include "temp_dir.hpp"
 #include "triangulation.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <fstream>
 #include <random>
+#include <string>
 
 namespace {
 
@@ -39,7 +47,59 @@ void delaunay_cgal(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+basinmesh::TriangleMesh2D unit_square(int per_side) {
+  basinmesh::TriangleMesh2D graph;
+  const double corners[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int k = 0; k < per_side; ++k) {
+      const double t = static_cast<double>(k) / per_side;
+      graph.points.insert(graph.points.end(), {corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
+                                               corners[side][1] + t * (corners[side + 1][1] - corners[side][1])});
+    }
+  const auto count = static_cast<std::int32_t>(4 * per_side);
+  for (std::int32_t k = 0; k < count; ++k) graph.segments.insert(graph.segments.end(), {k, (k + 1) % count});
+  return graph;
+}
+
+void boundary_mesh_basinmesh(benchmark::State& state) {
+  const auto graph = unit_square(static_cast<int>(state.range(0)));
+  basinmesh::delaunay::BoundaryMeshReport report;
+  std::size_t points = 0;
+  for (auto _ : state)
+    points =
+        basinmesh::delaunay::mesh_from_boundary(graph, basinmesh::delaunay::Region::parity, {}, report).point_count();
+  state.counters["vertices"] = static_cast<double>(points);
+  state.counters["min_angle"] = report.min_angle;
+}
+
+void boundary_mesh_freefem(benchmark::State& state) {
+  if (std::system("command -v FreeFem++ > /dev/null 2>&1") != 0) {
+    state.SkipWithError("FreeFem++ is not installed (Debian package freefem++)");
+    return;
+  }
+  const basinmesh::test::TempDir scratch("bench-freefem");
+  const auto script = scratch.path() / "square.edp";
+  const auto count = scratch.path() / "vertices.txt";
+  std::ofstream(script) << "int m = " << state.range(0) << ";\n"
+                        << "border a(t=0,1){x=t; y=0;} border b(t=0,1){x=1; y=t;}\n"
+                        << "border c(t=0,1){x=1-t; y=1;} border d(t=0,1){x=0; y=1-t;}\n"
+                        << "mesh Th = buildmesh(a(m) + b(m) + c(m) + d(m));\n"
+                        << "{ ofstream f(\"" << count.string() << "\"); f << Th.nv << endl; }\n";
+  const std::string command = "FreeFem++ -nw -ne '" + script.string() + "' > /dev/null 2>&1";
+  for (auto _ : state)
+    if (std::system(command.c_str()) != 0) state.SkipWithError("FreeFem++ failed");
+  double vertices = 0;
+  std::ifstream(count) >> vertices;
+  state.counters["vertices"] = vertices;
+}
+
 }  // namespace
 
+BENCHMARK(boundary_mesh_basinmesh)
+    ->Name("BM_BoundaryMesh/basinmesh")
+    ->Arg(500)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(boundary_mesh_freefem)->Name("BM_BoundaryMesh/freefem")->Arg(500)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(delaunay_basinmesh)->Name("BM_Delaunay/basinmesh")->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(delaunay_cgal)->Name("BM_Delaunay/cgal")->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);

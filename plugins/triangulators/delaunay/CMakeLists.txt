@@ -2,10 +2,11 @@
 # -ffp-contract=off: the exact predicates need every product and sum rounded on its own (an FMA
 # would break Dekker's product and the filters' error bounds).
 add_library(basinmesh_delaunay_core STATIC
-  exact_predicates.cpp spatial_sort.cpp triangulation.cpp segment_insertion.cpp triangulate.cpp)
+  exact_predicates.cpp spatial_sort.cpp triangulation.cpp segment_insertion.cpp steiner_points.cpp
+  triangulate.cpp boundary_mesh.cpp)
 target_include_directories(basinmesh_delaunay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_delaunay_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
 target_compile_options(basinmesh_delaunay_core PUBLIC -ffp-contract=off)
 set_source_files_properties(triangulation.cpp spatial_sort.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 
-basinmesh_add_plugin(triangulators_delaunay SOURCES delaunay_stage.cpp LIBRARIES basinmesh_delaunay_core)
+basinmesh_add_plugin(triangulators_delaunay SOURCES triangulator_stages.cpp LIBRARIES basinmesh_delaunay_core)

@@ -75,7 +75,7 @@ void carve_hole(const Triangulation& tri, std::int32_t seed, std::vector<std::ui
 
 }  // namespace
 
-TriangleMesh2D triangulate(const TriangleMesh2D& graph, Region region, TriangulateReport& report) {
+Triangulation triangulate_graph(const TriangleMesh2D& graph) {
   check_graph(graph);
   const auto n = graph.point_count();
   std::vector<Vec2> points(n);
@@ -86,15 +86,15 @@ TriangleMesh2D triangulate(const TriangleMesh2D& graph, Region region, Triangula
                                       : "every point lies on one line: no triangle");
   for (std::size_t s = 0; s < graph.segment_count(); ++s)
     tri.insert_segment(graph.segments[2 * s], graph.segments[2 * s + 1], s);
-  report = {};
-  report.insertion = tri.report();
+  return tri;
+}
 
+std::vector<std::uint8_t> region_triangles(const Triangulation& tri, const TriangleMesh2D& graph, Region region,
+                                           TriangulateReport& report) {
   const auto slots = static_cast<std::int32_t>(tri.slot_count());
-  std::vector<std::uint8_t> removed(slots, 0);
   const auto depth = region == Region::parity ? crossing_depth(tri) : std::vector<std::int32_t>{};
-  for (std::int32_t t = 0; t < slots; ++t)
-    removed[t] = tri.ghost(t) || (region == Region::parity && depth[t] % 2 == 0) ? 1 : 0;
   std::vector<std::uint8_t> hole(slots, 0);
+  report.stray_holes = 0;
   for (std::size_t h = 0; 2 * h + 1 < graph.holes.size(); ++h) {
     const std::int32_t t = tri.find({graph.holes[2 * h], graph.holes[2 * h + 1]});
     if (t == Triangulation::kNone) {
@@ -103,46 +103,65 @@ TriangleMesh2D triangulate(const TriangleMesh2D& graph, Region region, Triangula
     }
     carve_hole(tri, t, hole);
   }
+  std::vector<std::uint8_t> kept(slots, 0);
+  for (std::int32_t t = 0; t < slots; ++t)
+    kept[t] = !tri.ghost(t) && hole[t] == 0 && (region == Region::hull || depth[t] % 2 == 1) ? 1 : 0;
+  return kept;
+}
 
+TriangleMesh2D extract_mesh(const Triangulation& tri, const TriangleMesh2D& graph,
+                            const std::vector<std::uint8_t>& kept, const std::vector<NamedArray>& point_data,
+                            TriangulateReport& report) {
+  const auto n = tri.point_count();
+  const auto slots = static_cast<std::int32_t>(tri.slot_count());
   TriangleMesh2D mesh;
   mesh.crs = graph.crs;
   std::vector<std::int32_t> new_id(n, -1);
-  std::vector<std::int32_t> kept;
+  report.carved = 0;
   for (std::int32_t t = 0; t < slots; ++t) {
-    if (removed[t] != 0 || hole[t] != 0) {
+    if (kept[t] == 0) {
       report.carved += tri.ghost(t) ? 0 : 1;
       continue;
     }
-    kept.push_back(t);
     for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e) new_id[tri.vertex(e)] = 0;
   }
   std::int32_t next_id = 0;
   for (std::size_t i = 0; i < n; ++i)
     if (new_id[i] == 0) {
       new_id[i] = next_id++;
-      mesh.points.insert(mesh.points.end(), {points[i][0], points[i][1]});
+      const Vec2& p = tri.point(static_cast<std::int32_t>(i));
+      mesh.points.insert(mesh.points.end(), {p[0], p[1]});
     }
   report.unused_points = n - static_cast<std::size_t>(next_id);
-  for (const auto& array : graph.point_data) {
+  for (const auto& array : point_data) {
     NamedArray out{array.name, array.components, {}};
     const auto k = static_cast<std::size_t>(array.components);
     for (std::size_t i = 0; i < n; ++i)
       if (new_id[i] >= 0)
-        out.values.insert(out.values.end(), array.values.begin() + i * k, array.values.begin() + (i + 1) * k);
+        out.values.insert(out.values.end(), array.values.begin() + static_cast<std::ptrdiff_t>(i * k),
+                          array.values.begin() + static_cast<std::ptrdiff_t>((i + 1) * k));
     mesh.point_data.push_back(std::move(out));
   }
-  const auto is_kept = [&](std::int32_t t) { return removed[t] == 0 && hole[t] == 0; };
-  for (const std::int32_t t : kept)
+  for (std::int32_t t = 0; t < slots; ++t) {
+    if (kept[t] == 0) continue;
     for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e) {
       mesh.triangles.push_back(new_id[tri.vertex(e)]);
       const std::int32_t f = tri.twin(e);
-      if (tri.constrained(e) && (e < f || !is_kept(f / 3))) {
+      if (tri.constrained(e) && (e < f || kept[f / 3] == 0)) {
         mesh.segments.insert(mesh.segments.end(), {new_id[tri.vertex(e)], new_id[tri.vertex(Triangulation::next(e))]});
         const auto s = static_cast<std::size_t>(tri.segment(e));
         mesh.segment_labels.push_back(graph.segment_labels.empty() ? 0 : graph.segment_labels[s]);
       }
     }
+  }
   return mesh;
+}
+
+TriangleMesh2D triangulate(const TriangleMesh2D& graph, Region region, TriangulateReport& report) {
+  const Triangulation tri = triangulate_graph(graph);
+  report = {};
+  report.insertion = tri.report();
+  return extract_mesh(tri, graph, region_triangles(tri, graph, region, report), graph.point_data, report);
 }
 
 }  // namespace basinmesh::delaunay

@@ -22,4 +22,15 @@ struct TriangulateReport {
 // labels that do not match the segments, crossing segments, or points that all lie on one line.
 TriangleMesh2D triangulate(const TriangleMesh2D& graph, Region region, TriangulateReport& report);
 
+// Its steps, for the stages that refine in between. The graph's points, then its segments, inserted:
+Triangulation triangulate_graph(const TriangleMesh2D& graph);
+// Per triangle slot: 1 when the triangle belongs to the region and no hole, 0 otherwise (ghosts too).
+std::vector<std::uint8_t> region_triangles(const Triangulation& triangulation, const TriangleMesh2D& graph,
+                                           Region region, TriangulateReport& report);
+// The kept triangles as a mesh: points in id order, those no kept triangle uses dropped (with their
+// values in `point_data`, one entry per triangulation point), segment edges with the graph's labels.
+TriangleMesh2D extract_mesh(const Triangulation& triangulation, const TriangleMesh2D& graph,
+                            const std::vector<std::uint8_t>& kept, const std::vector<NamedArray>& point_data,
+                            TriangulateReport& report);
+
 }  // namespace basinmesh::delaunay

@@ -60,7 +60,7 @@ Triangulation::Triangulation(std::span<const Vec2> points)
   link(3 * gca + 1, 3 * gbc + 2);  // c to infinity, infinity to c
   last_ = t;
   for (std::int32_t k = second + 1; k < n; ++k)
-    if (k != third && merged_[k] == k) insert(k);
+    if (k != third && merged_[k] == k) insert(k, locate(points_[k], last_));
 }
 
 void Triangulation::set_triangle(std::int32_t t, std::int32_t a, std::int32_t b, std::int32_t c) {
@@ -134,8 +134,7 @@ bool Triangulation::in_circle(std::int32_t t, const Vec2& p) const {
   return incircle(points_[vertex_at(3 * t)], points_[vertex_at(3 * t + 1)], points_[vertex_at(3 * t + 2)], p) > 0;
 }
 
-void Triangulation::insert(std::int32_t point) {
-  const Location at = locate(points_[point], last_);
+void Triangulation::insert(std::int32_t point, Location at) {
   switch (at.where) {
     case Where::on_vertex:
       merged_[point] = vertex_at(at.half_edge);

@@ -61,6 +61,19 @@ class Triangulation {
   // The real triangle holding p (any one when p is on an edge or a vertex), or kNone outside the hull.
   [[nodiscard]] std::int32_t find(const Vec2& p) const;
 
+  // Points, by id: the input's, then those inserted since (ids from the input's count on).
+  [[nodiscard]] std::size_t point_count() const { return points_.size(); }
+  [[nodiscard]] const Vec2& point(std::int32_t id) const { return points_[rank_[id]]; }
+  // Inserts a point into the triangulation (a Steiner point, cutting a segment it lies on); returns
+  // its id, the id of the point it coincides with, or kNone (nothing inserted) when a corner of the
+  // triangle holding it is nearer than `clearance`.
+  std::int32_t insert_point(const Vec2& p, double clearance = 0);
+  // Moves a point that is on no segment and not on the hull to p, if every triangle around it stays
+  // counter-clockwise, and makes the triangulation Delaunay again around it. False: nothing moved.
+  bool move_point(std::int32_t id, const Vec2& p);
+  // A half-edge leaving the point (the others: twin(prev(e)) in turn), kNone if it is no vertex.
+  [[nodiscard]] std::int32_t edge_from(std::int32_t id) const { return vertex_edge_[merged_[rank_[id]]]; }
+
   static std::int32_t next(std::int32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
   static std::int32_t prev(std::int32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }
 
@@ -73,7 +86,7 @@ class Triangulation {
 
   [[nodiscard]] Location locate(const Vec2& p, std::int32_t start) const;
   [[nodiscard]] bool in_circle(std::int32_t triangle, const Vec2& p) const;
-  void insert(std::int32_t point);
+  void insert(std::int32_t point, Location at);
   void set_triangle(std::int32_t t, std::int32_t a, std::int32_t b, std::int32_t c);
   std::int32_t add_triangle(std::int32_t a, std::int32_t b, std::int32_t c);
   void link(std::int32_t e, std::int32_t f) {
