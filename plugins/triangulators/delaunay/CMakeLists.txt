@@ -3,7 +3,7 @@
 # would break Dekker's product and the filters' error bounds).
 add_library(basinmesh_delaunay_core STATIC
   exact_predicates.cpp spatial_sort.cpp triangulation.cpp segment_insertion.cpp steiner_points.cpp
-  triangulate.cpp boundary_mesh.cpp)
+  triangulate.cpp boundary_mesh.cpp horizon_triangulation.cpp)
 target_include_directories(basinmesh_delaunay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_delaunay_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)
 target_compile_options(basinmesh_delaunay_core PUBLIC -ffp-contract=off)

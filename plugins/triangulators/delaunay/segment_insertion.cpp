@@ -52,18 +52,67 @@ void Triangulation::insert_segment(std::int32_t a, std::int32_t b, std::size_t i
   if (segments_.empty()) segments_.assign(slots_.size() / 2, kNone);
   const Vec2 pa = points_[a], pb = points_[b];
   std::vector<Edge> crossed, created;
-  while (a != b) {
-    const std::int32_t to = crossed_edges(a, b, id, crossed);
+  // The segment goes in piece by piece: to b, or first to where it crosses an earlier segment.
+  std::vector<std::int32_t> targets{b};
+  while (!targets.empty()) {
+    const std::int32_t target = targets.back();
+    if (a == target) {
+      targets.pop_back();
+      continue;
+    }
+    std::int32_t crossing = kNone;
+    const std::int32_t to = crossed_edges(a, target, id, crossed, crossing);
+    if (crossing != kNone) {
+      targets.push_back(split_at_crossing(a, target, crossing, id));
+      continue;
+    }
     if (!crossed.empty()) flip_out(a, to, crossed, created);
     const std::int32_t e = find_half_edge(a, to);
     if (e == kNone) throw std::logic_error("triangulators.delaunay: " + describe(id, pa, pb) + " was not inserted");
-    if (constrain(e, static_cast<std::int32_t>(id)) && to != b) ++report_.segment_splits;
+    if (constrain(e, static_cast<std::int32_t>(id)) && to != target) ++report_.segment_splits;
     restore_delaunay(created);  // the segment's edge now constrained: never flipped
     a = to;
   }
 }
 
-std::int32_t Triangulation::crossed_edges(std::int32_t a, std::int32_t b, std::size_t id, std::vector<Edge>& crossed) {
+std::int32_t Triangulation::split_at_crossing(std::int32_t a, std::int32_t b, std::int32_t x, std::size_t id) {
+  const std::int32_t u = vertex_at(x), w = vertex_at(next(x));
+  const Vec2 &pa = points_[a], &pb = points_[b], &pu = points_[u], &pw = points_[w];
+  const auto crossing_error = [&](const std::string& why) {
+    const auto other = static_cast<std::size_t>(segments_[x]);
+    return SegmentsCross(
+        describe(id, pa, pb) + " crosses segment " + std::to_string(other) + " at its edge " + span_text(pu, pw) + why,
+        id, other);
+  };
+  if (!split_crossings_)
+    throw crossing_error(": segments may meet only at their end points; insert the crossing point into both");
+  // Where the lines cross, rounded: it goes in as a point of the crossed edge, so both segments pass it.
+  const double ex = pb[0] - pa[0], ey = pb[1] - pa[1], fx = pw[0] - pu[0], fy = pw[1] - pu[1];
+  const double t = ((pu[0] - pa[0]) * fy - (pu[1] - pa[1]) * fx) / (ex * fy - ey * fx);
+  const Vec2 p{pa[0] + t * ex, pa[1] + t * ey};
+  if (p == pu) return u;
+  if (p == pw) return w;
+  const std::int32_t t0 = x / 3, t1 = twin_at(x) / 3, first_new = static_cast<std::int32_t>(slot_count());
+  const auto v = static_cast<std::int32_t>(points_.size());
+  points_.push_back(p);
+  order_.push_back(v);
+  rank_.push_back(v);
+  merged_.push_back(v);
+  vertex_edge_.push_back(kNone);
+  split_edge(x, v);
+  for (const std::int32_t s : {t0, t1, first_new, first_new + 1})
+    if (!ghost(s) &&
+        orient2d(points_[vertex_at(3 * s)], points_[vertex_at(3 * s + 1)], points_[vertex_at(3 * s + 2)]) <= 0)
+      throw crossing_error(
+          ": their crossing point, rounded, falls beside the edge (the segments cross at too flat "
+          "an angle); insert it into both");
+  legalize(v);
+  ++report_.crossings;
+  return v;
+}
+
+std::int32_t Triangulation::crossed_edges(std::int32_t a, std::int32_t b, std::size_t id, std::vector<Edge>& crossed,
+                                          std::int32_t& crossing) {
   crossed.clear();
   const Vec2 &pa = points_[a], &pb = points_[b];
   // Around a: the vertex on the segment's ray, or the triangle whose far edge it crosses.
@@ -87,11 +136,8 @@ std::int32_t Triangulation::crossed_edges(std::int32_t a, std::int32_t b, std::s
   // Across the triangles the segment passes through, u on its right, w on its left.
   for (;;) {
     if (constrained(x)) {
-      const auto other = static_cast<std::size_t>(segments_[x]);
-      throw std::invalid_argument(describe(id, pa, pb) + " crosses segment " + std::to_string(other) + " at its edge " +
-                                  span_text(points_[vertex_at(x)], points_[vertex_at(next(x))]) +
-                                  ": segments may meet only at their end points; insert the crossing point into "
-                                  "both");
+      crossing = x;
+      return kNone;
     }
     crossed.push_back({vertex_at(x), vertex_at(next(x))});
     const std::int32_t h = twin_at(x);

@@ -75,7 +75,7 @@ void carve_hole(const Triangulation& tri, std::int32_t seed, std::vector<std::ui
 
 }  // namespace
 
-Triangulation triangulate_graph(const TriangleMesh2D& graph) {
+Triangulation triangulate_graph(const TriangleMesh2D& graph, bool split_crossings) {
   check_graph(graph);
   const auto n = graph.point_count();
   std::vector<Vec2> points(n);
@@ -84,6 +84,7 @@ Triangulation triangulate_graph(const TriangleMesh2D& graph) {
   if (tri.report().collinear)
     throw std::invalid_argument(n < 3 ? "fewer than 3 points: no triangle"
                                       : "every point lies on one line: no triangle");
+  tri.split_crossings(split_crossings);
   for (std::size_t s = 0; s < graph.segment_count(); ++s)
     tri.insert_segment(graph.segments[2 * s], graph.segments[2 * s + 1], s);
   return tri;

@@ -22,8 +22,9 @@ struct TriangulateReport {
 // labels that do not match the segments, crossing segments, or points that all lie on one line.
 TriangleMesh2D triangulate(const TriangleMesh2D& graph, Region region, TriangulateReport& report);
 
-// Its steps, for the stages that refine in between. The graph's points, then its segments, inserted:
-Triangulation triangulate_graph(const TriangleMesh2D& graph);
+// Its steps, for the stages that refine in between. The graph's points, then its segments, inserted
+// (crossing segments cut at their crossing point when `split_crossings`, else refused):
+Triangulation triangulate_graph(const TriangleMesh2D& graph, bool split_crossings = false);
 // Per triangle slot: 1 when the triangle belongs to the region and no hole, 0 otherwise (ghosts too).
 std::vector<std::uint8_t> region_triangles(const Triangulation& triangulation, const TriangleMesh2D& graph,
                                            Region region, TriangulateReport& report);

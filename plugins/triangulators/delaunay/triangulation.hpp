@@ -15,15 +15,24 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace basinmesh::delaunay {
 
+// Two segments that cross: refused, naming them (insert_segment's ids).
+struct SegmentsCross : std::invalid_argument {
+  SegmentsCross(const std::string& message, std::size_t segment_id, std::size_t other_id)
+      : std::invalid_argument(message), segment(segment_id), other(other_id) {}
+  std::size_t segment, other;
+};
+
 struct TriangulationReport {
   std::size_t duplicates = 0;          // points equal to an earlier one, merged into it
   std::size_t segment_splits = 0;      // segments cut at a point lying on them
   std::size_t duplicate_segments = 0;  // segments given twice (or of zero length), kept once
+  std::size_t crossings = 0;           // points inserted where segments cross
   bool collinear = false;              // every point on one line: no triangle
 };
 
@@ -35,9 +44,11 @@ class Triangulation {
   // Inserts every point, in a spatially sorted randomised order. Points must be finite.
   explicit Triangulation(std::span<const Vec2> points);
 
-  // Makes segment a-b (point ids) an edge, cut where points lie on it. Throws std::invalid_argument
-  // naming both segments when it crosses one inserted before (`id` and `other` in the message).
+  // Makes segment a-b (point ids) an edge, cut where points lie on it. Where it crosses a segment
+  // inserted before: with split_crossings, both are cut at their crossing point (rounded: a new
+  // point); else, or when the rounded point would fold a triangle, it throws SegmentsCross naming both.
   void insert_segment(std::int32_t a, std::int32_t b, std::size_t id);
+  void split_crossings(bool on) { split_crossings_ = on; }
 
   [[nodiscard]] const TriangulationReport& report() const { return report_; }
 
@@ -102,7 +113,11 @@ class Triangulation {
   [[nodiscard]] std::int32_t find_half_edge(std::int32_t from, std::int32_t to) const;
   using Edge = std::array<std::int32_t, 2>;
   // The edges crossed by the segment from vertex a, and the vertex it reaches (b, or one on the way).
-  std::int32_t crossed_edges(std::int32_t a, std::int32_t b, std::size_t id, std::vector<Edge>& crossed);
+  // With `crossing` set to the constrained edge it meets, and kNone returned, when it crosses a segment.
+  std::int32_t crossed_edges(std::int32_t a, std::int32_t b, std::size_t id, std::vector<Edge>& crossed,
+                             std::int32_t& crossing);
+  // Cuts the constrained edge x where segment a-b crosses it; returns the new point's vertex.
+  std::int32_t split_at_crossing(std::int32_t a, std::int32_t b, std::int32_t x, std::size_t id);
   void flip_out(std::int32_t a, std::int32_t to, std::vector<Edge>& crossed, std::vector<Edge>& created);
   void restore_delaunay(std::vector<Edge>& edges);
   // Marks the edge as the segment's; false (and counted) when another segment holds it already.
@@ -126,6 +141,7 @@ class Triangulation {
   std::int32_t last_ = 0;                 // a triangle of the last inserted point: where walks start
   mutable std::uint32_t walk_seed_ = 1;   // the walk's edge order: random, but the same every run
   TriangulationReport report_;
+  bool split_crossings_ = false;
 };
 
 }  // namespace basinmesh::delaunay

@@ -1,6 +1,7 @@
 // triangulators.delaunay (points and segments to their constrained Delaunay triangulation) and
 // triangulators.from_boundary (a mesh of the region a boundary bounds, sized by it).
 #include "boundary_mesh.hpp"
+#include "horizon_triangulation.hpp"
 
 #include <basinmesh/plugin.hpp>
 
@@ -106,7 +107,55 @@ class BoundaryMesher final : public Stage {
   }
 };
 
+class HorizonTriangulator final : public Stage {
+ public:
+  static StageDescriptor describe() {
+    return StageDescriptor("triangulators.horizon",
+                           "A horizon triangulated anew from its nodes, with closed fault polygons as holes")
+        .describe(
+            "The horizon's nodes (a surface grid's, from readers.irap_binary and the other grid readers) and the "
+            "vertices of every closed polygon (fault polygons: the heave outline on the horizon) form a "
+            "constrained Delaunay triangulation whose segments are the horizon's border and the polygons; a node "
+            "opposite a polygon edge and nearer to it than `clearance` times the node's mean spacing is left out "
+            "(it would make a sliver), and the triangles inside a polygon are removed. The polygon vertices "
+            "take the horizon's z, linear between its nodes; their own z is only compared. Open polylines are "
+            "skipped (counted). A polygon that crosses the border or another polygon, or has a vertex outside "
+            "the horizon, is refused, naming it. Other surfaces pass through; the horizon's vertex properties are "
+            "dropped (its nodes are no longer all there).")
+        .input<BasinModel>("model", "the model holding the horizon")
+        .input<PolylineSet>("polygons", "closed fault polygons on the horizon (readers.polygons_*)")
+        .output<BasinModel>("model", "the model, the horizon triangulated with the polygons as holes")
+        .param<std::int64_t>("horizon", 0, "the horizon, by its index top to bottom")
+        .range(0, 1e6)
+        .param<double>("clearance", 0.5, "nodes nearer a polygon edge than this times their spacing are dropped")
+        .range(0, 10);
+  }
+
+  void run(RunContext& ctx) override {
+    auto model = std::make_shared<BasinModel>(*ctx.in<BasinModel>("model"));
+    const auto index = static_cast<std::size_t>(ctx.params().integer("horizon"));
+    if (index >= model->horizons.size())
+      throw std::invalid_argument("horizon " + std::to_string(index) + " does not exist: the model has " +
+                                  std::to_string(model->horizons.size()) + " horizons");
+    HorizonTriangulationReport report;
+    auto& horizon = model->horizons[index];
+    triangulate_horizon(horizon, *ctx.in<PolylineSet>("polygons"), ctx.params().real("clearance"), report);
+    char numbers[200];
+    std::snprintf(
+        numbers, sizeof numbers,
+        "smallest angle in plan %.2f degrees; dropped nodes at most %.3g from the surface; the polygons' own z "
+        "up to %.3g from the horizon's",
+        report.min_angle, report.max_vertical_distance, report.max_polygon_z_offset);
+    ctx.info("horizon " + horizon.name + ": " + std::to_string(horizon.mesh.n_vertices()) + " vertices, " +
+             std::to_string(horizon.mesh.n_faces()) + " triangles, " + std::to_string(report.polygons) +
+             " polygons as holes (" + std::to_string(report.nodes_in_holes) + " nodes inside them, " +
+             std::to_string(report.nodes_dropped) + " beside them dropped); " + numbers);
+    if (report.skipped_open > 0) ctx.warn(std::to_string(report.skipped_open) + " open polylines were skipped");
+    ctx.out("model", std::shared_ptr<const BasinModel>(std::move(model)));
+  }
+};
+
 }  // namespace basinmesh::delaunay
 
 BASINMESH_PLUGIN(triangulators_delaunay, "1.0", basinmesh::delaunay::DelaunayTriangulator,
-                 basinmesh::delaunay::BoundaryMesher)
+                 basinmesh::delaunay::BoundaryMesher, basinmesh::delaunay::HorizonTriangulator)
