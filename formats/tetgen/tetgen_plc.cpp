@@ -61,7 +61,7 @@ TetgenPlcSummary write_tetgen_plc(const VolumeMesh& surface, const std::filesyst
         .text(tetgen::one_line(surface.face_tag_names[t]))
         .put('\n');
   out.text("# part 1: points\n");
-  tetgen::write_node_list(out, surface.points, &ids, {});
+  tetgen::write_node_list(out, surface.points, 3, &ids, {});
   out.text("# part 2: facets\n").integer(static_cast<std::int64_t>(facets)).text(" 1\n");
   const auto polygon = [&](const MeshIndex* n, std::size_t count, std::int32_t tag) {
     if (poly) out.text("1 0 ").integer(tag + 1).put('\n');  // one polygon, no hole, marker

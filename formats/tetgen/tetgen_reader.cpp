@@ -2,14 +2,14 @@
 #include "mapped_file.hpp"
 #include "tetgen.hpp"
 #include "tetgen_files.hpp"
+#include "tetgen_lists.hpp"
 
 #include <basinmesh/strings.hpp>
 
-#include <text_scanner.hpp>
+#include <data_lines.hpp>
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -17,205 +17,29 @@
 namespace basinmesh {
 namespace {
 
-// TetGen's lines: numbers separated by blanks, `#` starts a comment, blank lines skipped.
-// Comment lines before the first number line are kept: they may carry names.
-class DataLines {
- public:
-  DataLines(const std::filesystem::path& name, std::string_view text) : s_(name, text), size_(text.size()) {}
+constexpr tetgen::NodeWords kNodeWords{
+    "the .node header", "points dimension attributes markers", "the number of points", "node", "nodes",
+    "the .node file"};
+constexpr tetgen::ElementWords kTetrahedronWords{"the .ele header", "tetrahedra nodes-per-tetrahedron attributes",
+                                                 "tetrahedron", "tetrahedra"};
 
-  bool next() {
-    while (s_.next_line()) {
-      auto line = s_.line();
-      const auto hash = line.find('#');
-      if (hash != std::string_view::npos) {
-        if (!seen_data_) comments_.push_back(line.substr(hash));
-        line = line.substr(0, hash);
-      }
-      data_ = line;
-      pos_ = 0;
-      if (!at_end()) {
-        seen_data_ = true;
-        return true;
-      }
-    }
-    return false;
-  }
-  void need(std::string_view what) {
-    if (!next()) missing(what);
-  }
-  // need() for lines whose description costs a string: built only when the line is missing.
-  void need_entry(std::string_view kind, std::int64_t i, std::int64_t count) {
-    if (!next()) missing(std::string(kind) + " " + std::to_string(i + 1) + " of " + std::to_string(count));
-  }
-  [[noreturn]] void missing(std::string_view what) const {
-    if (!seen_data_)
-      throw ParseError(s_.file(), std::max<std::size_t>(s_.line_number(), 1),
-                       "expected " + std::string(what) + ", found " +
-                           (s_.line_number() == 0 ? "an empty file" : "only comments and blank lines"));
-    s_.fail("expected " + std::string(what) + ", found the end of the file");
-  }
-  std::string_view token() {
-    while (pos_ < data_.size() && blank(data_[pos_])) ++pos_;
-    const auto start = pos_;
-    while (pos_ < data_.size() && !blank(data_[pos_])) ++pos_;
-    return data_.substr(start, pos_ - start);
-  }
-  bool at_end() {
-    auto p = pos_;
-    while (p < data_.size() && blank(data_[p])) ++p;
-    return p == data_.size();
-  }
-  std::int64_t integer(std::string_view what) {
-    const auto t = token();
-    const auto v = to_integer(t);
-    if (!v) s_.expected(what, t);
-    return *v;
-  }
-  // A header field that may be left out (TetGen's defaults).
-  std::int64_t integer_or(std::string_view what, std::int64_t fallback) { return at_end() ? fallback : integer(what); }
-  // A count the file can hold (an entry takes more than a byte); `reserve` how many to allocate for.
-  std::int64_t count(std::string_view what) {
-    const auto t = token();
-    const auto v = to_integer(t);
-    if (!v || *v < 0) s_.expected(what, t);
-    if (static_cast<std::uint64_t>(*v) > size_)
-      s_.expected(std::string(what) + " that a file of " + std::to_string(size_) + " bytes can hold", t);
-    return *v;
-  }
-  // Entries of at least `bytes` bytes that the file can hold: never allocate for more than that.
-  [[nodiscard]] std::size_t reserve(std::int64_t count, std::size_t bytes) const {
-    return std::min(static_cast<std::size_t>(count), size_ / bytes);
-  }
-  double real(std::string_view what) {
-    const auto t = token();
-    const auto v = to_real(t);
-    if (!v) s_.expected(what, t);
-    return *v;
-  }
-  double finite(std::string_view what) {
-    const auto t = token();
-    const auto v = to_real(t);
-    if (!v || !std::isfinite(*v)) s_.expected(what, t);
-    return *v;
-  }
-  void end(std::string_view after) {
-    if (!at_end()) s_.expected("the end of the line after " + std::string(after), token());
-  }
-  [[noreturn]] void fail(const std::string& message) const { s_.fail(message); }
-  [[noreturn]] void expected(std::string_view what, std::string_view found) const { s_.expected(what, found); }
-  [[nodiscard]] const std::vector<std::string_view>& comments() const { return comments_; }
-
- private:
-  static bool blank(char c) { return c == ' ' || c == '\t' || c == ','; }
-  TextScanner s_;
-  std::size_t size_;
-  std::string_view data_;
-  std::size_t pos_ = 0;
-  bool seen_data_ = false;
-  std::vector<std::string_view> comments_;
-};
-
-// Names written by write_tetgen: `# basinmesh <kind> <components> <name>` lines, in order.
-std::vector<NamedArray> named_columns(const std::vector<std::string_view>& comments, std::string_view prefix,
-                                      std::int64_t columns, std::size_t count) {
-  std::vector<NamedArray> arrays;
-  std::int64_t named = 0;
-  for (auto line : comments) {
-    if (!line.starts_with(prefix)) continue;
-    line.remove_prefix(prefix.size());
-    const auto space = line.find(' ');
-    const auto k = to_integer(line.substr(0, space));
-    if (!k || *k < 1 || *k > 9 || space == std::string_view::npos) continue;
-    arrays.push_back({std::string(line.substr(space + 1)), static_cast<int>(*k), {}});
-    named += *k;
-  }
-  if (named != columns) {  // not ours, or edited: one scalar array per column
-    arrays.clear();
-    for (std::int64_t i = 0; i < columns; ++i) arrays.push_back({"attribute_" + std::to_string(i + 1), 1, {}});
-  }
-  for (auto& a : arrays) a.values.reserve(count * static_cast<std::size_t>(a.components));
-  return arrays;
-}
-
-// Reads `columns` attribute values into the arrays, in their order.
-void read_columns(DataLines& in, std::vector<NamedArray>& arrays) {
-  for (auto& a : arrays)
-    for (int k = 0; k < a.components; ++k) a.values.push_back(in.real("an attribute value"));
-}
-
-std::int64_t node_ref(DataLines& in, const TetgenNodes& nodes, std::string_view element, std::int64_t index) {
-  const auto t = in.token();
-  const auto v = to_integer(t);
-  if (!v) in.expected("a node index", t);
-  const auto n = static_cast<std::int64_t>(nodes.points.size() / 3);
-  if (*v < nodes.first_index || *v - nodes.first_index >= n)
-    in.fail(std::string(element) + " " + std::to_string(index) + " names node " + std::to_string(*v) +
-            ", but the .node file numbers its " + std::to_string(n) + " nodes from " +
-            std::to_string(nodes.first_index) + " to " + std::to_string(nodes.first_index + n - 1));
-  return *v - nodes.first_index;
+tetgen::NodeNumbers numbers_of(const TetgenNodes& nodes) {
+  return {nodes.first_index, static_cast<std::int64_t>(nodes.points.size() / 3), &kNodeWords};
 }
 
 }  // namespace
 
 TetgenNodes parse_tetgen_nodes(std::string_view text, const std::filesystem::path& name) {
   DataLines in(name, text);
-  in.need("the .node header: points dimension attributes markers");
-  const auto count = in.count("the number of points");
-  const auto dim = in.integer_or("the dimension", 3);
-  if (dim != 3) in.fail("expected dimension 3, found " + std::to_string(dim));
-  const auto attributes = in.integer_or("the number of attributes", 0);
-  if (attributes < 0 || attributes > 1000)
-    in.fail("expected 0 to 1000 attributes, found " + std::to_string(attributes));
-  const auto markers = in.integer_or("the number of boundary markers (0 or 1)", 0);
-  if (markers != 0 && markers != 1) in.fail("expected 0 or 1 boundary markers, found " + std::to_string(markers));
-  in.end("the .node header");
-  TetgenNodes nodes;
-  nodes.points.reserve(in.reserve(count, 8) * 3);
-  auto arrays = named_columns(in.comments(), tetgen::kPointArray, attributes, in.reserve(count, 8));
-  NamedArray marker{"boundary_marker", 1, {}};
-  for (std::int64_t i = 0; i < count; ++i) {
-    in.need_entry("node", i, count);
-    const auto t = in.token();
-    const auto index = to_integer(t);
-    if (i == 0) {
-      if (!index) in.expected("a node index", t);
-      nodes.first_index = *index;
-    } else if (!index || *index != nodes.first_index + i) {
-      in.expected("node index " + std::to_string(nodes.first_index + i), t);
-    }
-    for (int k = 0; k < 3; ++k) nodes.points.push_back(in.finite("a finite coordinate"));
-    read_columns(in, arrays);
-    if (markers) marker.values.push_back(static_cast<double>(in.integer("a boundary marker")));
-    if (!in.at_end()) in.end("node " + std::to_string(*index));
-  }
-  nodes.point_data = std::move(arrays);
-  if (markers) nodes.point_data.push_back(std::move(marker));
-  return nodes;
+  auto list = tetgen::read_node_list(in, 3, kNodeWords);
+  return {std::move(list.coordinates), list.first_index, std::move(list.point_data)};
 }
 
 TetgenElements parse_tetgen_elements(std::string_view text, const std::filesystem::path& name,
                                      const TetgenNodes& nodes) {
   DataLines in(name, text);
-  in.need("the .ele header: tetrahedra nodes-per-tetrahedron attributes");
-  const auto count = in.count("the number of tetrahedra");
-  const auto per = in.integer_or("the number of nodes per tetrahedron", 4);
-  if (per == 10) in.fail("expected 4 nodes per tetrahedron, found 10 (second-order tetrahedra are not supported)");
-  if (per != 4) in.fail("expected 4 nodes per tetrahedron, found " + std::to_string(per));
-  const auto attributes = in.integer_or("the number of attributes", 0);
-  if (attributes < 0 || attributes > 1000)
-    in.fail("expected 0 to 1000 attributes, found " + std::to_string(attributes));
-  in.end("the .ele header");
-  TetgenElements elements;
-  elements.connectivity.reserve(in.reserve(count, 10) * 4);
-  elements.cell_data = named_columns(in.comments(), tetgen::kCellArray, attributes, in.reserve(count, 10));
-  for (std::int64_t i = 0; i < count; ++i) {
-    in.need_entry("tetrahedron", i, count);
-    const auto index = in.integer("a tetrahedron index");
-    for (int k = 0; k < 4; ++k) elements.connectivity.push_back(node_ref(in, nodes, "tetrahedron", index));
-    read_columns(in, elements.cell_data);
-    if (!in.at_end()) in.end("tetrahedron " + std::to_string(index));
-  }
-  return elements;
+  auto list = tetgen::read_element_list(in, 4, 10, kTetrahedronWords, numbers_of(nodes));
+  return {std::move(list.connectivity), std::move(list.cell_data)};
 }
 
 TetgenFaces parse_tetgen_faces(std::string_view text, const std::filesystem::path& name, const TetgenNodes& nodes) {
@@ -225,13 +49,14 @@ TetgenFaces parse_tetgen_faces(std::string_view text, const std::filesystem::pat
   const auto markers = in.integer_or("the number of boundary markers (0 or 1)", 0);
   if (markers != 0 && markers != 1) in.fail("expected 0 or 1 boundary markers, found " + std::to_string(markers));
   in.end("the .face header");
+  const auto numbers = numbers_of(nodes);
   TetgenFaces faces;
   faces.connectivity.reserve(in.reserve(count, 8) * 3);
   std::vector<std::int64_t> marker_of;
   for (std::int64_t i = 0; i < count; ++i) {
     in.need_entry("face", i, count);
     const auto index = in.integer("a face index");
-    for (int k = 0; k < 3; ++k) faces.connectivity.push_back(node_ref(in, nodes, "face", index));
+    for (int k = 0; k < 3; ++k) faces.connectivity.push_back(tetgen::node_index(in, numbers, "face", index));
     marker_of.push_back(markers ? in.integer("a boundary marker") : 0);
     while (!in.at_end()) (void)in.integer("an adjacent tetrahedron (or the end of the line)");  // tetgen -nn
   }

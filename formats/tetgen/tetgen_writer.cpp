@@ -65,7 +65,7 @@ TetgenWriteSummary write_tetgen(const VolumeMesh& mesh, const std::filesystem::p
     TextOutput out(node_file.temporary(), node_path);
     out.text("# basinmesh: ").integer(static_cast<std::int64_t>(mesh.point_count())).text(" points (TetGen .node)\n");
     tetgen::write_array_names(out, tetgen::kPointArray, mesh.point_data);
-    tetgen::write_node_list(out, mesh.points, nullptr, mesh.point_data);
+    tetgen::write_node_list(out, mesh.points, 3, nullptr, mesh.point_data);
     out.close();
     summary.bytes += out.written();
   }
@@ -73,20 +73,7 @@ TetgenWriteSummary write_tetgen(const VolumeMesh& mesh, const std::filesystem::p
     TextOutput out(ele_file.temporary(), ele_path);
     out.text("# basinmesh: ").integer(static_cast<std::int64_t>(tets.size())).text(" tetrahedra (TetGen .ele)\n");
     tetgen::write_array_names(out, tetgen::kCellArray, mesh.cell_data);
-    std::int64_t columns = 0;
-    for (const auto& a : mesh.cell_data) columns += a.components;
-    out.integer(static_cast<std::int64_t>(tets.size())).text(" 4 ").integer(columns).put('\n');
-    for (std::size_t i = 0; i < tets.size(); ++i) {
-      const auto c = tets[i];
-      const auto* n = &mesh.connectivity[static_cast<std::size_t>(mesh.offsets[c])];
-      out.integer(static_cast<std::int64_t>(i + 1));
-      for (int k = 0; k < 4; ++k) out.put(' ').integer(n[k] + 1);
-      for (const auto& a : mesh.cell_data) {
-        const auto k = static_cast<std::size_t>(a.components);
-        for (std::size_t j = 0; j < k; ++j) out.put(' ').real(a.values[c * k + j]);
-      }
-      out.put('\n');
-    }
+    tetgen::write_element_list(out, mesh.connectivity, 4, &tets, &mesh.offsets, mesh.cell_data);
     out.close();
     summary.bytes += out.written();
   }
