@@ -11,7 +11,9 @@ from pathlib import Path
 SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
 BIN = os.environ["BASINMESH_BIN"]
 sys.path.insert(0, str(SOURCE / "tests" / "mesher"))
+sys.path.insert(0, str(SOURCE / "tests" / "triangulators"))
 import mesh_checker  # noqa: E402
+import planar_checker  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "support"))
 from testing import TempDirTestCase  # noqa: E402
 
@@ -30,7 +32,7 @@ class ShippedWorkflows(TempDirTestCase):
 
     def test_every_shipped_workflow_runs_from_a_clone(self):
         workflows = sorted((self.repo / "workflows").glob("*.yaml"))
-        self.assertGreaterEqual(len(workflows), 6)
+        self.assertGreaterEqual(len(workflows), 7)
         for wf in workflows:
             with self.subTest(workflow=wf.name):
                 out = self.work / wf.stem
@@ -40,7 +42,8 @@ class ShippedWorkflows(TempDirTestCase):
                 meshes = sorted(p for p in out.rglob("*.vtu"))
                 self.assertTrue(meshes, f"{wf.name} wrote no mesh in the working folder")
                 for mesh in meshes:
-                    report = mesh_checker.check(str(mesh))
+                    checker = planar_checker if planar_checker.is_planar(str(mesh)) else mesh_checker
+                    report = checker.check(str(mesh))
                     self.assertTrue(report["ok"], (mesh.name, report["violations"]))
                     self.assertGreater(report["cells"], 1000, mesh.name)
         # Nothing was written beside the workflows.
