@@ -8,7 +8,7 @@ packages=(
   libboost-dev libboost-program-options-dev libboost-graph-dev libboost-filesystem-dev
   libeigen3-dev libopenmesh-dev libvtk9-dev libyaml-cpp-dev zlib1g-dev
   libsuitesparse-dev libopenblas0
-  libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libcgal-dev libgmp-dev
   tetgen gmsh python3 python3-vtk9 python3-meshio python3-numpy
   python3-yaml libopm-common-dev clang libclang-rt-14-dev clang-format clang-tidy
 )

@@ -15,6 +15,9 @@ const EnumChoices<VtuEncoding>& encodings() {
       {"compressed", VtuEncoding::compressed}, {"appended", VtuEncoding::appended}, {"ascii", VtuEncoding::ascii}};
   return choices;
 }
+constexpr const char* kEncodingDoc =
+    "compressed: raw binary appended, zlib-compressed; appended: raw binary appended, uncompressed (fastest to "
+    "write and read); ascii: text inside the XML";
 }  // namespace
 
 StageDescriptor vtp_writer_descriptor() {
@@ -54,9 +57,7 @@ StageDescriptor vtu_writer_descriptor() {
              "zlib-compressed by default (`encoding`; the .vtp the same way).",
              "the .vtu file", {"VTK XML UnstructuredGrid", {".vtu"}, nullptr})
       .input<VolumeMesh>("mesh", "the volume mesh to write")
-      .choice_param("encoding", encodings(), VtuEncoding::compressed,
-                    "compressed: raw binary appended, zlib-compressed; appended: raw binary appended, "
-                    "uncompressed (fastest to write and read); ascii: text inside the XML");
+      .choice_param("encoding", encodings(), VtuEncoding::compressed, kEncodingDoc);
 }
 
 std::string vtu_writer_write(RunContext& ctx, const std::filesystem::path& path) {
@@ -77,8 +78,7 @@ StageDescriptor vtu_2d_writer_descriptor() {
              "Arrays stored as writers.vtu stores them (`encoding`).",
              "the .vtu file", {"VTK XML UnstructuredGrid", {".vtu"}, nullptr})
       .input<TriangleMesh2D>("mesh", "the planar triangle mesh to write")
-      .choice_param("encoding", encodings(), VtuEncoding::compressed,
-                    "compressed: raw binary appended, zlib-compressed; appended: uncompressed; ascii: text");
+      .choice_param("encoding", encodings(), VtuEncoding::compressed, kEncodingDoc);
 }
 
 std::string vtu_2d_writer_write(RunContext& ctx, const std::filesystem::path& path) {

@@ -4,16 +4,16 @@
 // side, by triangulators.from_boundary and by FreeFEM's buildmesh (FreeFem++ run on a script, its
 // start-up and the script's parse included: about 0.1 s; skipped when FreeFem++ is not installed).
 #include "boundary_mesh.hpp"
-#include "temp_dir.hpp"
+#include "freefem.hpp"
 #include "triangulation.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <benchmark/benchmark.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -73,24 +73,17 @@ void boundary_mesh_basinmesh(benchmark::State& state) {
 }
 
 void boundary_mesh_freefem(benchmark::State& state) {
-  if (std::system("command -v FreeFem++ > /dev/null 2>&1") != 0) {
-    state.SkipWithError("FreeFem++ is not installed (Debian package freefem++)");
-    return;
-  }
-  const basinmesh::test::TempDir scratch("bench-freefem");
-  const auto script = scratch.path() / "square.edp";
-  const auto count = scratch.path() / "vertices.txt";
-  std::ofstream(script) << "int m = " << state.range(0) << ";\n"
-                        << "border a(t=0,1){x=t; y=0;} border b(t=0,1){x=1; y=t;}\n"
-                        << "border c(t=0,1){x=1-t; y=1;} border d(t=0,1){x=0; y=1-t;}\n"
-                        << "mesh Th = buildmesh(a(m) + b(m) + c(m) + d(m));\n"
-                        << "{ ofstream f(\"" << count.string() << "\"); f << Th.nv << endl; }\n";
-  const std::string command = "FreeFem++ -nw -ne '" + script.string() + "' > /dev/null 2>&1";
-  for (auto _ : state)
-    if (std::system(command.c_str()) != 0) state.SkipWithError("FreeFem++ failed");
-  double vertices = 0;
-  std::ifstream(count) >> vertices;
-  state.counters["vertices"] = vertices;
+  std::ostringstream script;
+  script << "int m = " << state.range(0) << ";\n"
+         << "border a(t=0,1){x=t; y=0;} border b(t=0,1){x=1; y=t;}\n"
+         << "border c(t=0,1){x=1-t; y=1;} border d(t=0,1){x=0; y=1-t;}\n"
+         << "mesh Th = buildmesh(a(m) + b(m) + c(m) + d(m));\n"
+         << "{ ofstream f(\"vertices.txt\"); f << Th.nv << endl; }\n";
+  basinmesh::bench::run_freefem(state, script.str(), [&](const std::filesystem::path& folder) {
+    double vertices = 0;
+    std::ifstream(folder / "vertices.txt") >> vertices;
+    state.counters["vertices"] = vertices;
+  });
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // an ulp of it, where a plain floating-point evaluation gives wrong signs.
 #include "exact_predicates.hpp"
 
+#include <gmpxx.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,6 +120,56 @@ TEST(ExactPredicates, InCircleOfRandomPointsAgreesWithIntegerArithmetic) {
                             lattice.at(p[3][0], p[3][1]))),
               expected);
   }
+}
+
+// Rational arithmetic (GMP) on the doubles themselves: exact for any input, whatever the exponents.
+int orient_rational(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const mpq_class acx = mpq_class(a[0]) - c[0], acy = mpq_class(a[1]) - c[1], bcx = mpq_class(b[0]) - c[0],
+                  bcy = mpq_class(b[1]) - c[1];
+  return sgn(mpq_class(acx * bcy - acy * bcx));
+}
+
+int incircle_rational(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const mpq_class adx = mpq_class(a[0]) - d[0], ady = mpq_class(a[1]) - d[1], bdx = mpq_class(b[0]) - d[0],
+                  bdy = mpq_class(b[1]) - d[1], cdx = mpq_class(c[0]) - d[0], cdy = mpq_class(c[1]) - d[1];
+  const mpq_class det = (adx * adx + ady * ady) * (bdx * cdy - cdx * bdy) +
+                        (bdx * bdx + bdy * bdy) * (cdx * ady - adx * cdy) +
+                        (cdx * cdx + cdy * cdy) * (adx * bdy - bdx * ady);
+  return sgn(det);
+}
+
+TEST(ExactPredicates, AgreeWithRationalArithmeticWhenTheDifferencesThemselvesRound) {
+  // Points near (1e6, 1e6) an ulp or two apart, against points near the origin a billion times
+  // smaller: the coordinate differences are not doubles, so the exact stage works on two-term
+  // differences. Near-degenerate by construction: a few values an ulp or so apart, and every third
+  // time a fourth point within ulps of the first.
+  std::mt19937_64 random(17);
+  std::uniform_int_distribution<int> ulps(-3, 3), pick(0, 3);
+  int degenerate = 0, checked = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double big = 1e6, tiny = 1e-3;
+    const auto near = [&](double v, double scale) {
+      double x = v;
+      for (int k = ulps(random); k != 0; k += k > 0 ? -1 : 1)
+        x = std::nextafter(x, k > 0 ? 2 * scale + 1 : -2 * scale - 1);
+      return x;
+    };
+    Vec2 p[4];
+    for (auto& q : p) {
+      const double s = pick(random) < 2 ? big : tiny;
+      q = {near(s, s), near(s * (pick(random) + 1) / 2, s)};
+    }
+    if (trial % 3 == 0) p[3] = {near(p[0][0], big), near(p[0][1], big)};  // a near-duplicate
+    const int o = orient_rational(p[0], p[1], p[2]);
+    EXPECT_EQ(sign(orient2d(p[0], p[1], p[2])), o) << trial;
+    if (o == 0) continue;
+    const int expected = incircle_rational(p[0], p[1], p[2], p[3]);
+    ASSERT_EQ(sign(incircle(p[0], p[1], p[2], p[3])), expected) << trial;
+    degenerate += expected == 0;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(degenerate, 0);
 }
 
 }  // namespace

@@ -91,11 +91,11 @@ def check(path, min_angle=None, area=None):
     if any(out_degree[v] != in_degree[v] for v in set(out_degree) | set(in_degree)):
         violations.append("the border edges do not close into loops")
     not_delaunay = 0
-    for (s, e), (c1,) in edges.items():
+    for (s, e), opposite in edges.items():
         twin = edges.get((e, s))
         if twin is None or s > e:
             continue
-        p = [points[i, :2] - points[twin[0], :2] for i in (s, e, c1)]
+        p = [points[i, :2] - points[twin[0], :2] for i in (s, e, opposite[0])]
         m = np.array([[q[0], q[1], q[0] ** 2 + q[1] ** 2] for q in p])
         scale = np.prod(np.abs(m).max(axis=0)) + 1e-300
         not_delaunay += np.linalg.det(m) > 1e-9 * scale

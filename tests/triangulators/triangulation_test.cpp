@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -153,6 +154,60 @@ TEST(Delaunay, DuplicatePointsAreMergedAndReported) {
   EXPECT_EQ(report.insertion.duplicates, points.size() - distinct);
   EXPECT_EQ(report.unused_points, points.size() - distinct);
   expect_whole_hull(points, mesh, distinct);
+}
+
+TEST(Delaunay, TheEarliestOfEqualPointsStaysWithItsValues) {
+  // The insertion order is not the input order: whichever copy goes in first, point 0 stays.
+  std::mt19937_64 random(8);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec2> points(500);
+  for (auto& p : points) p = {u(random), u(random)};
+  for (int k = 0; k < 50; ++k) points.push_back(points[static_cast<std::size_t>(k)]);
+  auto graph = graph_of(points);
+  NamedArray id{"id", 1, {}};
+  for (std::size_t i = 0; i < points.size(); ++i) id.values.push_back(static_cast<double>(i));
+  graph.point_data.push_back(id);
+  TriangulateReport report;
+  const auto mesh = triangulate(graph, Region::hull, report);
+  ASSERT_EQ(mesh.point_count(), 500U);
+  for (std::size_t i = 0; i < 500; ++i) {
+    EXPECT_EQ(mesh.point_data[0].values[i], static_cast<double>(i));
+    EXPECT_EQ(mesh.point(i), points[i]);
+  }
+}
+
+TEST(Delaunay, SteinerPointsGoInAndMoveKeepingTheTriangulationDelaunay) {
+  std::vector<Vec2> corners{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  auto graph = graph_of(corners);
+  graph.segments = {0, 1, 1, 2, 2, 3, 3, 0};
+  Triangulation tri = triangulate_graph(graph);
+  std::mt19937_64 random(4);
+  std::uniform_real_distribution<double> u(0.1, 3.9);
+  for (int k = 0; k < 300; ++k) EXPECT_EQ(tri.insert_point({u(random), u(random)}), 4 + k);
+  EXPECT_EQ(tri.insert_point({2, 0}), Triangulation::kNone);  // on a segment: refused
+  EXPECT_EQ(tri.insert_point(tri.point(10)), 10);                // on a point: that point
+  EXPECT_EQ(tri.insert_point({1, 1}, 10.0), Triangulation::kNone);  // within the clearance of a corner
+  for (std::int32_t id = 4; id < 304; ++id) {
+    const Vec2 p = tri.point(id);
+    tri.move_point(id, {std::clamp(p[0] + 0.05, 0.1, 3.9), p[1]});
+  }
+  EXPECT_FALSE(tri.move_point(0, {0.5, 0.5}));  // a corner, on segments: not moved
+  TriangulateReport report;
+  const auto mesh = extract_mesh(tri, graph, region_triangles(tri, graph, Region::parity, report), {}, report);
+  EXPECT_EQ(mesh.point_count(), 304U);  // the corners and the 300 points: the repeated one is merged
+  EXPECT_NEAR(area_of(mesh), 16, 1e-12);
+  EXPECT_GT(check_delaunay(mesh), 800U);
+}
+
+TEST(Delaunay, HoleSeedsOutsideOrOnASegmentAreCountedAndIgnored) {
+  auto graph = graph_of({{0, 0}, {4, 0}, {4, 4}, {0, 4}, {1, 1}, {3, 1}, {3, 3}, {1, 3}});
+  graph.segments = {0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4};
+  graph.holes = {9, 9, 2, 1, 2, 2};  // outside, on the inner loop, inside it
+  TriangulateReport report;
+  const auto mesh = triangulate(graph, Region::hull, report);
+  EXPECT_EQ(report.stray_holes, 1U);
+  EXPECT_EQ(report.seeds_on_segments, 1U);
+  EXPECT_NEAR(area_of(mesh), 16 - 4, 1e-12);
 }
 
 TEST(Delaunay, PointsOnACircleAroundTheirCentre) {

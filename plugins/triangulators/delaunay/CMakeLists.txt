@@ -2,7 +2,7 @@
 # -ffp-contract=off: the exact predicates need every product and sum rounded on its own (an FMA
 # would break Dekker's product and the filters' error bounds).
 add_library(basinmesh_delaunay_core STATIC
-  exact_predicates.cpp spatial_sort.cpp triangulation.cpp segment_insertion.cpp steiner_points.cpp
+  exact_predicates.cpp spatial_sort.cpp triangulation.cpp segment_insertion.cpp steiner_points.cpp planar_locator.cpp
   triangulate.cpp boundary_mesh.cpp horizon_triangulation.cpp)
 target_include_directories(basinmesh_delaunay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(basinmesh_delaunay_core PUBLIC basinmesh::kernel PRIVATE basinmesh_warnings)

@@ -1,8 +1,9 @@
 #include "horizon_triangulation.hpp"
 
+#include "planar_locator.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -87,26 +88,9 @@ Triangulation triangulate_rings(const Rings& rings, const std::string& horizon) 
 // polygon.
 std::vector<std::uint8_t> horizon_region(const Triangulation& tri, const Rings& rings) {
   const auto slots = static_cast<std::int32_t>(tri.slot_count());
-  const auto border = [&](std::int32_t e) {
-    return tri.constrained(e) && static_cast<std::size_t>(tri.segment(e)) < rings.border_segments;
-  };
-  std::vector<std::int32_t> depth(slots, std::numeric_limits<std::int32_t>::max());
-  std::deque<std::int32_t> queue;
-  for (std::int32_t t = 0; t < slots; ++t)
-    if (tri.ghost(t)) {
-      depth[t] = 0;
-      queue.push_back(t);
-    }
-  while (!queue.empty()) {
-    const std::int32_t t = queue.front();
-    queue.pop_front();
-    for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e) {
-      const std::int32_t u = tri.twin(e) / 3, step = border(e) ? 1 : 0;
-      if (depth[t] + step >= depth[u]) continue;
-      depth[u] = depth[t] + step;
-      step == 0 ? queue.push_front(u) : queue.push_back(u);
-    }
-  }
+  const auto depth = crossing_depth(tri, [&](std::int32_t e) {
+    return static_cast<std::size_t>(tri.segment(e)) < rings.border_segments;  // the border's segments only
+  });
   // In a polygon: its centroid is, by the even-odd rule (a self-crossing polygon's twisted loop is not),
   // checked against the polygons whose bounding box holds it. Polygon edges are edges of the
   // triangulation, so a triangle is wholly in or out.
@@ -166,10 +150,18 @@ void triangulate_horizon(Surface& horizon, const PolylineSet& polygons, double c
                                 {mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()});
   all.border_segments = all.graph.segment_count();
 
-  // The polygons' vertices take the horizon's z, from its nodes' Delaunay triangulation.
-  std::vector<Vec2> nodes(all.nodes);
-  for (std::size_t i = 0; i < all.nodes; ++i) nodes[i] = all.graph.point(i);
-  const Triangulation node_triangulation(nodes);
+  // The polygons' points take the horizon's z, linear in its own triangles.
+  std::vector<std::int32_t> faces;
+  for (const auto f : mesh.faces())
+    for (const auto v : mesh.fv_range(f)) faces.push_back(v.idx());
+  const std::vector<double> node_xy(all.graph.points.begin(), all.graph.points.end());
+  const PlanarLocator on_horizon(node_xy, faces);
+  const auto horizon_z = [&](const Vec2& p) {
+    const auto hit = on_horizon.locate(p);
+    if (hit.triangle < 0) return std::nan("");
+    const std::int32_t* v = &faces[3 * static_cast<std::size_t>(hit.triangle)];
+    return hit.weights[0] * all.z[v[0]] + hit.weights[1] * all.z[v[1]] + hit.weights[2] * all.z[v[2]];
+  };
   for (const auto& line : polygons.lines) {
     // Closed by its flag, or by ending where it starts (as RMS and xtgeo write polygons).
     auto points = line.points;
@@ -212,7 +204,7 @@ void triangulate_horizon(Surface& horizon, const PolylineSet& polygons, double c
     const auto first = static_cast<std::int32_t>(all.graph.point_count());
     for (std::size_t k = 0; k < points.size(); ++k) {
       const Vec2 p{points[k][0], points[k][1]};
-      const double z = height_at(node_triangulation, all.z, p);
+      const double z = horizon_z(p);
       if (std::isnan(z)) {
         const std::size_t at = edge_of[k];
         throw std::invalid_argument("polygon " + name + ": " +
@@ -251,7 +243,7 @@ void triangulate_horizon(Surface& horizon, const PolylineSet& polygons, double c
   const auto kept = horizon_region(tri, rings);
   std::vector<double> z = rings.z;  // and the points where polygons cross, on the horizon too
   for (auto i = static_cast<std::int32_t>(z.size()); i < static_cast<std::int32_t>(tri.point_count()); ++i)
-    z.push_back(height_at(node_triangulation, all.z, tri.point(i)));
+    z.push_back(horizon_z(tri.point(i)));
   const auto plan = extract_mesh(tri, rings.graph, kept, {NamedArray{"z", 1, z}}, report.triangulation);
   report.nodes_in_holes = report.triangulation.unused_points;
 

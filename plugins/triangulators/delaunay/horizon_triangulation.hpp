@@ -21,9 +21,10 @@ struct HorizonTriangulationReport {
   TriangulateReport triangulation;
 };
 
-// Throws std::invalid_argument when a polygon crosses the horizon's border or another polygon (naming
-// them), or a polygon vertex lies outside the horizon. The polygon vertices take the horizon's z
-// (linear in its triangle): the surface stays the horizon's; their own z is only reported.
+// Polygons that cross each other or the border are cut where they cross (a new point); throws
+// std::invalid_argument when a crossing is too flat to cut, naming both, or a polygon point lies
+// outside the horizon's triangles. The polygon points take the horizon's z (linear in its own
+// triangles): the surface stays the horizon's; their own z is only reported.
 // `clearance`: a node nearer to a polygon edge than this fraction of the edge's mean neighbour
 // spacing is dropped.
 void triangulate_horizon(Surface& horizon, const PolylineSet& polygons, double clearance,

@@ -76,10 +76,11 @@ void Triangulation::insert_segment(std::int32_t a, std::int32_t b, std::size_t i
 }
 
 std::int32_t Triangulation::split_at_crossing(std::int32_t a, std::int32_t b, std::int32_t x, std::size_t id) {
-  const std::int32_t u = vertex_at(x), w = vertex_at(next(x));
-  const Vec2 &pa = points_[a], &pb = points_[b], &pu = points_[u], &pw = points_[w];
+  // Copies: the point arrays may grow below, and x's slot is rewritten.
+  const std::int32_t u = vertex_at(x), w = vertex_at(next(x)), c = vertex_at(prev(x)), d = vertex_at(prev(twin_at(x)));
+  const Vec2 pa = points_[a], pb = points_[b], pu = points_[u], pw = points_[w];
+  const auto other = static_cast<std::size_t>(segments_[x]);
   const auto crossing_error = [&](const std::string& why) {
-    const auto other = static_cast<std::size_t>(segments_[x]);
     return SegmentsCross(
         describe(id, pa, pb) + " crosses segment " + std::to_string(other) + " at its edge " + span_text(pu, pw) + why,
         id, other);
@@ -92,7 +93,14 @@ std::int32_t Triangulation::split_at_crossing(std::int32_t a, std::int32_t b, st
   const Vec2 p{pa[0] + t * ex, pa[1] + t * ey};
   if (p == pu) return u;
   if (p == pw) return w;
-  const std::int32_t t0 = x / 3, t1 = twin_at(x) / 3, first_new = static_cast<std::int32_t>(slot_count());
+  // The four triangles the split makes, c u p, w c p, u d p, d w p, must all turn counter-clockwise.
+  const auto turns = [&](std::int32_t i, std::int32_t j) {
+    return i == kInfinite || j == kInfinite || orient2d(points_[i], points_[j], p) > 0;
+  };
+  if (!turns(c, u) || !turns(w, c) || !turns(u, d) || !turns(d, w))
+    throw crossing_error(
+        ": their crossing point, rounded, falls beside the edge (the segments cross at too flat an angle); insert "
+        "it into both");
   const auto v = static_cast<std::int32_t>(points_.size());
   points_.push_back(p);
   order_.push_back(v);
@@ -100,12 +108,6 @@ std::int32_t Triangulation::split_at_crossing(std::int32_t a, std::int32_t b, st
   merged_.push_back(v);
   vertex_edge_.push_back(kNone);
   split_edge(x, v);
-  for (const std::int32_t s : {t0, t1, first_new, first_new + 1})
-    if (!ghost(s) &&
-        orient2d(points_[vertex_at(3 * s)], points_[vertex_at(3 * s + 1)], points_[vertex_at(3 * s + 2)]) <= 0)
-      throw crossing_error(
-          ": their crossing point, rounded, falls beside the edge (the segments cross at too flat "
-          "an angle); insert it into both");
   legalize(v);
   ++report_.crossings;
   return v;

@@ -6,6 +6,7 @@ namespace basinmesh::delaunay {
 
 std::int32_t Triangulation::insert_point(const Vec2& p, double clearance) {
   const Location at = locate(p, last_);
+  if (at.where == Where::on_edge && constrained(at.half_edge)) return kNone;
   if (clearance > 0 && at.where != Where::outside) {
     const std::int32_t t = at.half_edge / 3;
     for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e) {
@@ -38,6 +39,17 @@ bool Triangulation::move_point(std::int32_t id, const Vec2& p) {
   } while (e != start);
   points_[v] = p;
   restore_delaunay(around);
+  return true;
+}
+
+bool Triangulation::flip_if_convex(std::int32_t e) {
+  const std::int32_t f = twin_at(e);
+  const std::int32_t a = vertex_at(e), b = vertex_at(next(e)), c = vertex_at(prev(e)), d = vertex_at(prev(f));
+  if (constrained(e) || a == kInfinite || b == kInfinite || c == kInfinite || d == kInfinite) return false;
+  // Convex: a and b on either side of c-d (c and d are on either side of a-b already).
+  if (orient2d(points_[c], points_[d], points_[a]) >= 0 || orient2d(points_[c], points_[d], points_[b]) <= 0)
+    return false;
+  flip(e);
   return true;
 }
 

@@ -1,7 +1,10 @@
 #include "triangulate.hpp"
 
+#include "exact_predicates.hpp"
+
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,8 +16,9 @@ namespace {
 void check_graph(const TriangleMesh2D& graph) {
   const auto n = graph.point_count();
   if (graph.points.size() % 2 != 0) throw std::invalid_argument("the points hold an odd number of coordinates");
-  if (n > (std::size_t{1} << 28))
-    throw std::invalid_argument("too many points: " + std::to_string(n) + " (at most 2^28 = 268435456)");
+  // Half-edge slots are 32-bit: 12 per point must stay below 2^31.
+  if (n > (std::size_t{1} << 27))
+    throw std::invalid_argument("too many points: " + std::to_string(n) + " (at most 2^27 = 134217728)");
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(graph.points[2 * i]) || !std::isfinite(graph.points[2 * i + 1]))
       throw std::invalid_argument("point " + std::to_string(i) + " is not finite");
@@ -36,30 +40,6 @@ void check_graph(const TriangleMesh2D& graph) {
     if (!std::isfinite(h)) throw std::invalid_argument("a hole seed is not finite");
 }
 
-// Per slot: the number of constrained edges crossed on the way from outside the hull (0-1 BFS).
-std::vector<std::int32_t> crossing_depth(const Triangulation& tri) {
-  const auto slots = static_cast<std::int32_t>(tri.slot_count());
-  std::vector<std::int32_t> depth(slots, std::numeric_limits<std::int32_t>::max());
-  std::deque<std::int32_t> queue;
-  for (std::int32_t t = 0; t < slots; ++t)
-    if (tri.ghost(t)) {
-      depth[t] = 0;
-      queue.push_back(t);
-    }
-  while (!queue.empty()) {
-    const std::int32_t t = queue.front();
-    queue.pop_front();
-    for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e) {
-      const std::int32_t u = tri.twin(e) / 3;
-      const std::int32_t step = tri.constrained(e) ? 1 : 0;
-      if (depth[t] + step >= depth[u]) continue;
-      depth[u] = depth[t] + step;
-      step == 0 ? queue.push_front(u) : queue.push_back(u);
-    }
-  }
-  return depth;
-}
-
 // Removes, from the triangle holding the seed, every triangle reached without crossing a segment.
 void carve_hole(const Triangulation& tri, std::int32_t seed, std::vector<std::uint8_t>& removed) {
   std::vector<std::int32_t> stack{seed};
@@ -74,6 +54,29 @@ void carve_hole(const Triangulation& tri, std::int32_t seed, std::vector<std::ui
 }
 
 }  // namespace
+
+std::vector<std::int32_t> crossing_depth(const Triangulation& tri, const std::function<bool(std::int32_t)>& counts) {
+  const auto slots = static_cast<std::int32_t>(tri.slot_count());
+  std::vector<std::int32_t> depth(slots, std::numeric_limits<std::int32_t>::max());
+  std::deque<std::int32_t> queue;
+  for (std::int32_t t = 0; t < slots; ++t)
+    if (tri.ghost(t)) {
+      depth[t] = 0;
+      queue.push_back(t);
+    }
+  while (!queue.empty()) {  // a 0-1 breadth-first search: crossing a counted segment costs 1
+    const std::int32_t t = queue.front();
+    queue.pop_front();
+    for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e) {
+      const std::int32_t u = tri.twin(e) / 3;
+      const std::int32_t step = tri.constrained(e) && counts(e) ? 1 : 0;
+      if (depth[t] + step >= depth[u]) continue;
+      depth[u] = depth[t] + step;
+      step == 0 ? queue.push_front(u) : queue.push_back(u);
+    }
+  }
+  return depth;
+}
 
 Triangulation triangulate_graph(const TriangleMesh2D& graph, bool split_crossings) {
   check_graph(graph);
@@ -93,13 +96,26 @@ Triangulation triangulate_graph(const TriangleMesh2D& graph, bool split_crossing
 std::vector<std::uint8_t> region_triangles(const Triangulation& tri, const TriangleMesh2D& graph, Region region,
                                            TriangulateReport& report) {
   const auto slots = static_cast<std::int32_t>(tri.slot_count());
-  const auto depth = region == Region::parity ? crossing_depth(tri) : std::vector<std::int32_t>{};
+  const auto depth =
+      region == Region::parity ? crossing_depth(tri, [](std::int32_t) { return true; }) : std::vector<std::int32_t>{};
   std::vector<std::uint8_t> hole(slots, 0);
   report.stray_holes = 0;
+  report.seeds_on_segments = 0;
   for (std::size_t h = 0; 2 * h + 1 < graph.holes.size(); ++h) {
-    const std::int32_t t = tri.find({graph.holes[2 * h], graph.holes[2 * h + 1]});
+    const Vec2 seed{graph.holes[2 * h], graph.holes[2 * h + 1]};
+    const std::int32_t t = tri.find(seed);
     if (t == Triangulation::kNone) {
       ++report.stray_holes;
+      continue;
+    }
+    // A seed on a segment would carve one side or the other, as the walk happened to arrive.
+    bool on_segment = false;
+    for (std::int32_t e = 3 * t; e < 3 * t + 3; ++e)
+      on_segment =
+          on_segment || (tri.constrained(e) &&
+                         orient2d(tri.point(tri.vertex(e)), tri.point(tri.vertex(Triangulation::next(e))), seed) == 0);
+    if (on_segment) {
+      ++report.seeds_on_segments;
       continue;
     }
     carve_hole(tri, t, hole);

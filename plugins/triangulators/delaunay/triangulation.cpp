@@ -4,6 +4,7 @@
 #include "exact_predicates.hpp"
 #include "spatial_sort.hpp"
 
+#include <cstring>
 #include <numeric>
 
 namespace basinmesh::delaunay {
@@ -34,10 +35,7 @@ Triangulation::Triangulation(std::span<const Vec2> points)
   std::iota(merged_.begin(), merged_.end(), 0);
   // A first triangle: two distinct points, then the first one off their line.
   std::int32_t second = 1;
-  for (; second < n && points_[second] == points_[0]; ++second) {
-    merged_[second] = 0;
-    ++report_.duplicates;
-  }
+  for (; second < n && points_[second] == points_[0]; ++second) merge(second, 0);
   std::int32_t third = second + 1;
   while (third < n && orient2d(points_[0], points_[second], points_[third]) == 0.0) ++third;
   if (third >= n) {
@@ -87,10 +85,14 @@ Triangulation::Location Triangulation::locate(const Vec2& p, std::int32_t start)
         t = twin_at(3 * t + i) / 3;  // across the ghost's hull edge: a real triangle
         break;
       }
+  // Edges in a random order (a walk that always tried them in one order could cycle), drawn from a
+  // generator seeded by the point itself: the same walk every run, and no state shared between calls.
+  std::uint64_t bits[2];
+  std::memcpy(bits, p.data(), sizeof bits);
+  auto seed = static_cast<std::uint32_t>(((bits[0] * 0x9E3779B97F4A7C15ULL) ^ (bits[1] * 0xC2B2AE3D27D4EB4FULL)) >> 32);
   for (;;) {
-    // Edges in a random order: a walk that always tried them in one order could cycle.
-    walk_seed_ = walk_seed_ * 1103515245U + 12345U;
-    const auto r = static_cast<std::int32_t>((walk_seed_ >> 16) % 3);
+    seed = seed * 1103515245U + 12345U;
+    const auto r = static_cast<std::int32_t>((seed >> 16) % 3);
     double o[3];
     bool moved = false;
     for (std::int32_t k = 0; k < 3 && !moved; ++k) {
@@ -116,6 +118,17 @@ Triangulation::Location Triangulation::locate(const Vec2& p, std::int32_t start)
   }
 }
 
+void Triangulation::merge(std::int32_t point, std::int32_t vertex) {
+  // The earliest input point of the two is the one that stays: the vertex takes its id.
+  if (order_[point] < order_[vertex]) {
+    std::swap(order_[point], order_[vertex]);
+    rank_[order_[point]] = point;
+    rank_[order_[vertex]] = vertex;
+  }
+  merged_[point] = vertex;
+  ++report_.duplicates;
+}
+
 std::int32_t Triangulation::find(const Vec2& p) const {
   if (slots_.empty()) return kNone;
   const Location at = locate(p, last_);
@@ -137,8 +150,7 @@ bool Triangulation::in_circle(std::int32_t t, const Vec2& p) const {
 void Triangulation::insert(std::int32_t point, Location at) {
   switch (at.where) {
     case Where::on_vertex:
-      merged_[point] = vertex_at(at.half_edge);
-      ++report_.duplicates;
+      merge(point, vertex_at(at.half_edge));
       return;
     case Where::on_edge:
       split_edge(at.half_edge, point);

@@ -75,13 +75,16 @@ class Triangulation {
   // Points, by id: the input's, then those inserted since (ids from the input's count on).
   [[nodiscard]] std::size_t point_count() const { return points_.size(); }
   [[nodiscard]] const Vec2& point(std::int32_t id) const { return points_[rank_[id]]; }
-  // Inserts a point into the triangulation (a Steiner point, cutting a segment it lies on); returns
-  // its id, the id of the point it coincides with, or kNone (nothing inserted) when a corner of the
-  // triangle holding it is nearer than `clearance`.
+  // Inserts a point into the triangulation (a Steiner point); returns its id, the id of the point it
+  // coincides with, or kNone (nothing inserted) when it lies on a segment or a corner of the triangle
+  // holding it is nearer than `clearance`.
   std::int32_t insert_point(const Vec2& p, double clearance = 0);
   // Moves a point that is on no segment and not on the hull to p, if every triangle around it stays
   // counter-clockwise, and makes the triangulation Delaunay again around it. False: nothing moved.
   bool move_point(std::int32_t id, const Vec2& p);
+  // Flips the edge of half-edge e when it is no segment, not on the hull, and its two triangles form a
+  // strictly convex quadrilateral (the new edge joins the vertices opposite it); false otherwise.
+  bool flip_if_convex(std::int32_t e);
   // A half-edge leaving the point (the others: twin(prev(e)) in turn), kNone if it is no vertex.
   [[nodiscard]] std::int32_t edge_from(std::int32_t id) const { return vertex_edge_[merged_[rank_[id]]]; }
 
@@ -98,6 +101,8 @@ class Triangulation {
   [[nodiscard]] Location locate(const Vec2& p, std::int32_t start) const;
   [[nodiscard]] bool in_circle(std::int32_t triangle, const Vec2& p) const;
   void insert(std::int32_t point, Location at);
+  // Vertex `point` coincides with `vertex`: merged into it.
+  void merge(std::int32_t point, std::int32_t vertex);
   void set_triangle(std::int32_t t, std::int32_t a, std::int32_t b, std::int32_t c);
   std::int32_t add_triangle(std::int32_t a, std::int32_t b, std::int32_t c);
   void link(std::int32_t e, std::int32_t f) {
@@ -139,7 +144,6 @@ class Triangulation {
   HugeVector<std::int32_t> vertex_edge_;  // per vertex: a half-edge leaving it
   std::vector<std::int32_t> stack_;       // edges to legalise
   std::int32_t last_ = 0;                 // a triangle of the last inserted point: where walks start
-  mutable std::uint32_t walk_seed_ = 1;   // the walk's edge order: random, but the same every run
   TriangulationReport report_;
   bool split_crossings_ = false;
 };

@@ -47,6 +47,9 @@ class DelaunayTriangulator final : public Stage {
              " triangles carved, " + std::to_string(report.unused_points) + " points unused");
     if (report.stray_holes > 0)
       ctx.warn(std::to_string(report.stray_holes) + " hole seeds outside the convex hull were ignored");
+    if (report.seeds_on_segments > 0)
+      ctx.warn(std::to_string(report.seeds_on_segments) +
+               " hole seeds on a segment were ignored (which side is the hole?)");
     ctx.out("mesh", std::move(mesh));
   }
 };
@@ -118,9 +121,10 @@ class HorizonTriangulator final : public Stage {
             "constrained Delaunay triangulation whose segments are the horizon's border and the polygons; a node "
             "opposite a polygon edge and nearer to it than `clearance` times the node's mean spacing is left out "
             "(it would make a sliver), and the triangles inside a polygon are removed. The polygon vertices "
-            "take the horizon's z, linear between its nodes; their own z is only compared. Open polylines are "
-            "skipped (counted). A polygon that crosses the border or another polygon, or has a vertex outside "
-            "the horizon, is refused, naming it. Other surfaces pass through; the horizon's vertex properties are "
+            "take the horizon's z, linear in its own triangles; their own z is only compared. Open polylines are "
+            "skipped (counted). Polygons that cross each other or the border are cut where they cross; a "
+            "crossing too flat to cut, or a polygon point outside the horizon's triangles, is refused, naming "
+            "the polygon. Other surfaces pass through; the horizon's vertex properties are "
             "dropped (its nodes are no longer all there).")
         .input<BasinModel>("model", "the model holding the horizon")
         .input<PolylineSet>("polygons", "closed fault polygons on the horizon (readers.polygons_*)")

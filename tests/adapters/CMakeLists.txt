@@ -1,0 +1,4 @@
+# adapters.metric: the pieces (expressions, metrics, Hessian recovery, remeshing) and the shipped workflow
+# against FreeFEM's numbers with an independent error measure.
+basinmesh_add_gtest(adapt SOURCES adaptation_test.cpp LIBRARIES basinmesh_adapt_core)
+basinmesh_add_python_test(adapt_analytic adapters/adapt_analytic_test.py)
