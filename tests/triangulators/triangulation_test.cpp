@@ -184,8 +184,8 @@ TEST(Delaunay, SteinerPointsGoInAndMoveKeepingTheTriangulationDelaunay) {
   std::mt19937_64 random(4);
   std::uniform_real_distribution<double> u(0.1, 3.9);
   for (int k = 0; k < 300; ++k) EXPECT_EQ(tri.insert_point({u(random), u(random)}), 4 + k);
-  EXPECT_EQ(tri.insert_point({2, 0}), Triangulation::kNone);  // on a segment: refused
-  EXPECT_EQ(tri.insert_point(tri.point(10)), 10);                // on a point: that point
+  EXPECT_EQ(tri.insert_point({2, 0}), Triangulation::kNone);        // on a segment: refused
+  EXPECT_EQ(tri.insert_point(tri.point(10)), 10);                   // on a point: that point
   EXPECT_EQ(tri.insert_point({1, 1}, 10.0), Triangulation::kNone);  // within the clearance of a corner
   for (std::int32_t id = 4; id < 304; ++id) {
     const Vec2 p = tri.point(id);

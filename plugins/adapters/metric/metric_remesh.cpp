@@ -215,9 +215,8 @@ TriangleMesh2D remesh_in_metric(const TriangleMesh2D& background, const std::vec
         const Vec2& q = tri.point(tri.vertex(e));
         crowded = m.length(q[0] - p[0], q[1] - p[1]) < std::sqrt(0.5);
       }
-      if (crowded) continue;
-      tri.insert_point(p);
-      at.push_back(m);
+      if (crowded || tri.insert_point(p) == Triangulation::kNone) continue;  // kNone: on a segment
+      at.resize(tri.point_count(), m);
       ++inserted;
     }
     report.midpoints += inserted;
@@ -226,6 +225,7 @@ TriangleMesh2D remesh_in_metric(const TriangleMesh2D& background, const std::vec
     if (inserted * 1000 < tri.point_count()) break;
   }
   swap_sweeps(16);
+
   const auto kept = delaunay::region_triangles(tri, boundary, delaunay::Region::parity, carving);
   return delaunay::extract_mesh(tri, boundary, kept, {}, carving);
 }
