@@ -2,3 +2,4 @@
 # against FreeFEM's numbers with an independent error measure.
 basinmesh_add_gtest(adapt SOURCES adaptation_test.cpp LIBRARIES basinmesh_adapt_core)
 basinmesh_add_python_test(adapt_analytic adapters/adapt_analytic_test.py)
+basinmesh_add_python_test(horizon_adapt adapters/horizon_adapt_test.py)

@@ -9,7 +9,7 @@ namespace basinmesh::adaptation {
 
 namespace {
 
-std::vector<double> sample(const Expression& f, const TriangleMesh2D& mesh) {
+std::vector<double> sample(const Field& f, const TriangleMesh2D& mesh) {
   std::vector<double> values(mesh.point_count());
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = f(mesh.point(i)[0], mesh.point(i)[1]);
   return values;
@@ -18,11 +18,16 @@ std::vector<double> sample(const Expression& f, const TriangleMesh2D& mesh) {
 }  // namespace
 
 TriangleMesh2D adapt(const TriangleMesh2D& start, const AdaptSettings& settings, std::vector<AdaptPass>& passes) {
-  if (settings.functions.empty()) throw std::invalid_argument("no function to adapt to");
+  std::vector<Field> fields;
+  for (const auto& text : settings.functions) fields.emplace_back(Expression(text));
+  return adapt(start, fields, settings, passes);
+}
+
+TriangleMesh2D adapt(const TriangleMesh2D& start, const std::vector<Field>& functions, const AdaptSettings& settings,
+                     std::vector<AdaptPass>& passes) {
+  if (functions.empty()) throw std::invalid_argument("no function to adapt to");
   if (start.triangle_count() == 0) throw std::invalid_argument("the start mesh has no triangles");
   if (start.segment_count() == 0) throw std::invalid_argument("the start mesh has no boundary segments");
-  std::vector<Expression> functions;
-  for (const auto& text : settings.functions) functions.emplace_back(text);
   passes.clear();
   TriangleMesh2D mesh = start;
   for (int pass = 0; pass < settings.passes; ++pass) {

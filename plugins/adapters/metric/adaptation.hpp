@@ -7,6 +7,7 @@
 
 #include <basinmesh/data/triangle_mesh_2d.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,10 @@ struct AdaptPass {
 // record per pass. Throws std::invalid_argument for an expression it cannot read or a start mesh
 // without triangles or without boundary segments.
 TriangleMesh2D adapt(const TriangleMesh2D& start, const AdaptSettings& settings, std::vector<AdaptPass>& passes);
+
+// The same for fields given as functions (a surface's height, say) instead of settings.functions.
+using Field = std::function<double(double, double)>;
+TriangleMesh2D adapt(const TriangleMesh2D& start, const std::vector<Field>& fields, const AdaptSettings& settings,
+                     std::vector<AdaptPass>& passes);
 
 }  // namespace basinmesh::adaptation

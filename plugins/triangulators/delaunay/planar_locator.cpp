@@ -55,24 +55,37 @@ std::size_t PlanarLocator::cell(double v, int axis) const {
   return static_cast<std::size_t>(std::clamp(c, 0.0, static_cast<double>(cells_[axis] - 1)));
 }
 
-PlanarLocator::Hit PlanarLocator::locate(const Vec2& p) const {
+PlanarLocator::Hit PlanarLocator::locate(const Vec2& p, bool nearest) const {
   if (start_.empty()) return {};
-  const std::size_t b = cell(p[1], 1) * cells_[0] + cell(p[0], 0);
   const auto at = [&](std::int32_t id) {
     return Vec2{points_[2 * static_cast<std::size_t>(id)], points_[2 * static_cast<std::size_t>(id) + 1]};
   };
-  for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
-    const std::int32_t* v = &triangles_[3 * static_cast<std::size_t>(items_[k])];
-    const Vec2 a = at(v[0]), q = at(v[1]), c = at(v[2]);
-    const double area = (q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0]);
-    if (area == 0) continue;
-    const double la = ((q[0] - p[0]) * (c[1] - p[1]) - (q[1] - p[1]) * (c[0] - p[0])) / area;
-    const double lb = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / area;
-    const double lc = 1 - la - lb;
-    constexpr double kSlack = -1e-12;  // a point on an edge, up to rounding, is in
-    if (la >= kSlack && lb >= kSlack && lc >= kSlack) return {items_[k], {la, lb, lc}};
-  }
-  return {};
+  Hit best;
+  double best_low = -std::numeric_limits<double>::infinity();
+  const std::size_t ci = cell(p[0], 0), cj = cell(p[1], 1);
+  // The point's cell; with `nearest` and nothing found, the rings of cells around it, up to 3.
+  for (std::size_t ring = 0; ring <= (nearest ? 3U : 0U) && best.triangle < 0; ++ring)
+    for (std::size_t j = cj - std::min(cj, ring); j <= std::min(cj + ring, cells_[1] - 1); ++j)
+      for (std::size_t i = ci - std::min(ci, ring); i <= std::min(ci + ring, cells_[0] - 1); ++i) {
+        if (std::max(i > ci ? i - ci : ci - i, j > cj ? j - cj : cj - j) != ring) continue;  // this ring only
+        const std::size_t b = j * cells_[0] + i;
+        for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
+          const std::int32_t* v = &triangles_[3 * static_cast<std::size_t>(items_[k])];
+          const Vec2 a = at(v[0]), q = at(v[1]), c = at(v[2]);
+          const double area = (q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0]);
+          if (area == 0) continue;
+          const double la = ((q[0] - p[0]) * (c[1] - p[1]) - (q[1] - p[1]) * (c[0] - p[0])) / area;
+          const double lb = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / area;
+          const double lc = 1 - la - lb;
+          constexpr double kSlack = -1e-12;  // a point on an edge, up to rounding, is in
+          if (la >= kSlack && lb >= kSlack && lc >= kSlack) return {items_[k], {la, lb, lc}};
+          if (const double low = std::min({la, lb, lc}); nearest && low > best_low) {
+            best_low = low;
+            best = {items_[k], {la, lb, lc}};
+          }
+        }
+      }
+  return best;
 }
 
 }  // namespace basinmesh::delaunay

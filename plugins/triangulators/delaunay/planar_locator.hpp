@@ -20,7 +20,10 @@ class PlanarLocator {
     std::int32_t triangle = -1;              // -1: in no triangle
     std::array<double, 3> weights{0, 0, 0};  // barycentric, of the triangle's corners
   };
-  [[nodiscard]] Hit locate(const Vec2& p) const;
+  // With `nearest`, a point in no triangle (just outside the border) gets the triangle it is least
+  // outside of among those of its cell, or of the nearest ring of cells (up to 3) that has any, the
+  // weights extrapolating; -1 when none has.
+  [[nodiscard]] Hit locate(const Vec2& p, bool nearest = false) const;
 
  private:
   [[nodiscard]] std::size_t cell(double v, int axis) const;

@@ -1,6 +1,8 @@
-// adapters.metric: a planar mesh adapted to functions of x and y by the seed's Hessian metric.
+// adapters.metric (a planar mesh adapted to functions of x and y by the seed's Hessian metric) and
+// adapters.horizon (a horizon's triangulation adapted to its own curvature).
 #include "adaptation.hpp"
 #include "expression.hpp"
+#include "horizon_adaptation.hpp"
 #include "p1_error.hpp"
 
 #include <basinmesh/plugin.hpp>
@@ -90,6 +92,55 @@ class MetricAdapter final : public Stage {
   }
 };
 
+class HorizonAdapter final : public Stage {
+ public:
+  static StageDescriptor describe() {
+    return StageDescriptor("adapters.horizon", "A horizon's triangulation adapted to its curvature")
+        .describe(
+            "The horizon in plan is remeshed as adapters.metric does, the field being its own height (linear in "
+            "its triangles, its Hessian recovered from its nodes) and the metric the seed's: an edge of metric "
+            "length 1 deviates about `error` (in z's unit) from the surface. The border and the holes' rims "
+            "(fault polygons cut out by triangulators.horizon) are divided anew in the metric; every new point "
+            "takes the horizon's height. The report gives the triangles before and after and the largest and "
+            "the root-mean-square vertical distance between the new surface and the former nodes. Other "
+            "surfaces pass through; the horizon's vertex properties are dropped.")
+        .input<BasinModel>("model", "the model holding the horizon")
+        .output<BasinModel>("model", "the model, the horizon adapted")
+        .param<std::int64_t>("horizon", 0, "the horizon, by its index top to bottom")
+        .range(0, 1e6)
+        .param<double>("error", 1.0, "the vertical deviation an edge of metric length 1 makes, in z's unit")
+        .range(1e-12, 1e12)
+        .param<double>("h_min", 1.0, "the smallest edge length the metric asks for")
+        .range(1e-12, 1e12)
+        .param<double>("h_max", 1000.0, "the largest edge length the metric asks for")
+        .range(1e-12, 1e12)
+        .param<std::int64_t>("passes", 2, "adaptation passes")
+        .range(1, 100);
+  }
+
+  void run(RunContext& ctx) override {
+    const auto& p = ctx.params();
+    auto model = std::make_shared<BasinModel>(*ctx.in<BasinModel>("model"));
+    const auto index = static_cast<std::size_t>(p.integer("horizon"));
+    if (index >= model->horizons.size())
+      throw std::invalid_argument("horizon " + std::to_string(index) + " does not exist: the model has " +
+                                  std::to_string(model->horizons.size()) + " horizons");
+    AdaptSettings settings;
+    settings.bounds = {p.real("error"), p.real("h_min"), p.real("h_max"), 0};
+    settings.passes = static_cast<int>(p.integer("passes"));
+    HorizonAdaptReport report;
+    auto& horizon = model->horizons[index];
+    adapt_horizon(horizon, settings, report);
+    char numbers[200];
+    std::snprintf(numbers, sizeof numbers, "largest vertical distance to its former nodes %.4g, root mean square %.4g",
+                  report.max_vertical_error, report.rms_vertical_error);
+    ctx.info("horizon " + horizon.name + ": " + std::to_string(report.triangles_before) + " triangles -> " +
+             std::to_string(report.triangles_after) + " (" + std::to_string(report.points_after) + " points); " +
+             numbers);
+    ctx.out("model", std::shared_ptr<const BasinModel>(std::move(model)));
+  }
+};
+
 }  // namespace basinmesh::adaptation
 
-BASINMESH_PLUGIN(adapters_metric, "1.0", basinmesh::adaptation::MetricAdapter)
+BASINMESH_PLUGIN(adapters_metric, "1.0", basinmesh::adaptation::MetricAdapter, basinmesh::adaptation::HorizonAdapter)
