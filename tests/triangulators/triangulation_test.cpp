@@ -38,10 +38,10 @@ std::pair<std::size_t, double> hull_of(std::vector<Vec2> p) {
     hull.pop_back();
     std::reverse(p.begin(), p.end());
   }
-  double area = 0;
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const auto& a = hull[i];
-    const auto& b = hull[(i + 1) % hull.size()];
+  double area = 0;  // relative to the first hull point: far from the origin, products would cancel
+  for (std::size_t i = 1; i + 1 < hull.size(); ++i) {
+    const Vec2 a{hull[i][0] - hull[0][0], hull[i][1] - hull[0][1]};
+    const Vec2 b{hull[i + 1][0] - hull[0][0], hull[i + 1][1] - hull[0][1]};
     area += a[0] * b[1] - a[1] * b[0];
   }
   return {hull.size(), area / 2};
@@ -332,6 +332,69 @@ TEST(Delaunay, CrossingSegmentsAreRefusedNamingBoth) {
   }
 }
 
+TEST(Delaunay, ManyGeneratedGraphsNearDegenerateAndFarFromTheOrigin) {
+  // Point sets that break naive codes: a grid jittered by an ulp (at 0 that is a subnormal, where
+  // expansion arithmetic underflows and the rational fallback decides), clusters, points on a few lines,
+  // all far from the origin or tiny; segments taken from a first triangulation's edges (so none cross),
+  // some of them repeated. Each result: Delaunay but for its segments, every segment there, the hull's area.
+  std::mt19937_64 random(99);
+  for (int trial = 0; trial < 60; ++trial) {
+    const double offset = trial % 3 == 0 ? 1e6 : trial % 3 == 1 ? -3.5e3 : 0.0;
+    const double scale = trial % 4 == 0 ? 1e-6 : 1.0;
+    std::vector<Vec2> points;
+    std::uniform_int_distribution<int> ulps(-1, 1), kind(0, 2);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (int k = 0; k < 400; ++k) {
+      Vec2 p;
+      switch (kind(random)) {
+        case 0:  // a grid, an ulp off
+          p = {offset + scale * (k % 20), offset + scale * (k / 20)};
+          for (auto& c : p)
+            for (int n = ulps(random); n != 0; n -= n > 0 ? 1 : -1) c = std::nextafter(c, n > 0 ? INFINITY : -INFINITY);
+          break;
+        case 1:  // a tight cluster
+          p = {offset + scale * (7 + 1e-9 * u(random)), offset + scale * (7 + 1e-9 * u(random))};
+          break;
+        default:  // on one of three lines
+          p = {offset + scale * 20 * u(random), 0};
+          p[1] = offset + scale * ((k % 3) * 5 + 0.25 * ((p[0] - offset) / scale));
+      }
+      points.push_back(p);
+    }
+    TriangulateReport report;
+    const auto first = triangulate(graph_of(points), Region::hull, report);
+    {
+      SCOPED_TRACE("first of trial " + std::to_string(trial));
+      check_delaunay(first);
+    }
+    auto graph = graph_of(points);
+    std::vector<std::int32_t> id(first.point_count());  // the first mesh's points are the unique ones, in order
+    for (std::size_t i = 0, j = 0; i < points.size() && j < id.size(); ++i)
+      if (points[i] == first.point(j)) id[j++] = static_cast<std::int32_t>(i);
+    std::uniform_int_distribution<std::size_t> pick(0, first.triangle_count() - 1);
+    for (int s = 0; s < 60; ++s) {
+      const std::size_t t = pick(random);
+      const int i = s % 3;
+      graph.segments.insert(graph.segments.end(),
+                            {id[first.triangles[3 * t + i]], id[first.triangles[3 * t + (i + 1) % 3]]});
+    }
+    const auto mesh = triangulate(graph, Region::hull, report);
+    EXPECT_EQ(mesh.triangle_count(), first.triangle_count()) << trial;
+    SCOPED_TRACE("constrained, trial " + std::to_string(trial));
+    check_delaunay(mesh);
+    std::set<Edge> edges;
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int i = 0; i < 3; ++i) edges.insert({mesh.triangles[3 * t + i], mesh.triangles[3 * t + (i + 1) % 3]});
+    for (std::size_t s = 0; s < mesh.segment_count(); ++s)
+      EXPECT_GE(edges.count({mesh.segments[2 * s], mesh.segments[2 * s + 1]}) +
+                    edges.count({mesh.segments[2 * s + 1], mesh.segments[2 * s]}),
+                1U)
+          << trial;
+    const auto [h, hull_area] = hull_of(points);
+    EXPECT_NEAR(area_of(mesh), hull_area, 1e-9 * hull_area) << trial;
+  }
+}
+
 TEST(Delaunay, BadInputIsRefusedWithWhatIsWrong) {
   TriangulateReport report;
   auto graph = graph_of({{0, 0}, {1, 0}, {0, std::nan("")}});
@@ -345,6 +408,13 @@ TEST(Delaunay, BadInputIsRefusedWithWhatIsWrong) {
         }
       },
       std::invalid_argument);
+  graph = graph_of({{0, 0}, {1, 0}, {0, 2e61}});
+  try {
+    (void)triangulate(graph, Region::hull, report);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, 40), "point 2 lies beyond 1e60 from the origin");
+  }
   graph = graph_of({{0, 0}, {1, 0}, {0, 1}});
   graph.segments = {0, 3};
   try {

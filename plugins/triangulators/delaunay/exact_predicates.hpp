@@ -7,6 +7,9 @@
 
 namespace basinmesh::delaunay {
 
+// Below this, the filters' relative error bounds no longer cover the absolute error of underflow.
+inline constexpr double kTiny = 0x1p-900;
+
 double orient2d_exact(const Vec2& a, const Vec2& b, const Vec2& c);
 double incircle_exact(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
@@ -17,8 +20,9 @@ inline double orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
   constexpr double kBound = (3.0 + 16.0 * kEpsilon) * kEpsilon;
   const double left = (a[0] - c[0]) * (b[1] - c[1]);
   const double right = (a[1] - c[1]) * (b[0] - c[0]);
-  const double det = left - right;
-  if (std::abs(det) >= kBound * (std::abs(left) + std::abs(right))) return det;
+  const double det = left - right, sum = std::abs(left) + std::abs(right);
+  // The bound holds while nothing underflows: a sum near the subnormals goes to the exact path.
+  if (std::abs(det) > kBound * sum && sum > kTiny) return det;
   return orient2d_exact(a, b, c);
 }
 
@@ -35,7 +39,7 @@ inline double incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& 
   const double permanent = (std::abs(bdx * cdy) + std::abs(cdx * bdy)) * alift +
                            (std::abs(cdx * ady) + std::abs(adx * cdy)) * blift +
                            (std::abs(adx * bdy) + std::abs(bdx * ady)) * clift;
-  if (std::abs(det) > kBound * permanent) return det;
+  if (std::abs(det) > kBound * permanent && permanent > kTiny) return det;
   return incircle_exact(a, b, c, d);
 }
 

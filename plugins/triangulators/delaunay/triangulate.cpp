@@ -20,8 +20,16 @@ void check_graph(const TriangleMesh2D& graph) {
   if (n > (std::size_t{1} << 27))
     throw std::invalid_argument("too many points: " + std::to_string(n) + " (at most 2^27 = 134217728)");
   for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(graph.points[2 * i]) || !std::isfinite(graph.points[2 * i + 1]))
-      throw std::invalid_argument("point " + std::to_string(i) + " is not finite");
+    for (int k = 0; k < 2; ++k) {
+      const double c = graph.points[2 * i + k];
+      if (!std::isfinite(c)) throw std::invalid_argument("point " + std::to_string(i) + " is not finite");
+      // The in-circle test's fourth powers of differences must stay below the doubles' largest.
+      if (std::abs(c) > 1e60)
+        throw std::invalid_argument("point " + std::to_string(i) +
+                                    " lies beyond 1e60 from the origin (a coordinate "
+                                    "of " +
+                                    std::to_string(c) + "): the predicates' products would overflow");
+    }
   for (std::size_t s = 0; s < graph.segment_count(); ++s)
     for (int k = 0; k < 2; ++k) {
       const auto id = graph.segments[2 * s + k];
