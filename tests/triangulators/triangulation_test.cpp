@@ -83,6 +83,17 @@ std::size_t check_delaunay(const TriangleMesh2D& mesh) {
   return checked;
 }
 
+void expect_segments_are_edges(const TriangleMesh2D& mesh) {
+  std::set<Edge> edges;
+  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+    for (int i = 0; i < 3; ++i) edges.insert({mesh.triangles[3 * t + i], mesh.triangles[3 * t + (i + 1) % 3]});
+  for (std::size_t s = 0; s < mesh.segment_count(); ++s)
+    EXPECT_GE(edges.count({mesh.segments[2 * s], mesh.segments[2 * s + 1]}) +
+                  edges.count({mesh.segments[2 * s + 1], mesh.segments[2 * s]}),
+              1U)
+        << "segment edge " << s;
+}
+
 std::set<std::array<std::int32_t, 3>> triangle_set(const TriangleMesh2D& mesh, const std::vector<std::int32_t>& id) {
   std::set<std::array<std::int32_t, 3>> set;
   for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -289,14 +300,7 @@ TEST(Delaunay, EverySegmentIsAnEdgeAndTheRestIsDelaunay) {
   for (std::int32_t k = 0; k < 40; ++k) graph.segments.insert(graph.segments.end(), {hub, k * 100});
   TriangulateReport report;
   const auto mesh = triangulate(graph, Region::hull, report);
-  std::set<Edge> edges;
-  for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
-    for (int i = 0; i < 3; ++i) edges.insert({mesh.triangles[3 * t + i], mesh.triangles[3 * t + (i + 1) % 3]});
-  for (std::size_t s = 0; s < mesh.segment_count(); ++s)
-    EXPECT_GE(edges.count({mesh.segments[2 * s], mesh.segments[2 * s + 1]}) +
-                  edges.count({mesh.segments[2 * s + 1], mesh.segments[2 * s]}),
-              1U)
-        << "segment edge " << s;
+  expect_segments_are_edges(mesh);
   // Each chord is one edge unless a point lies exactly on it (none does here).
   EXPECT_EQ(mesh.segment_count(), 40U);
   EXPECT_EQ(report.insertion.segment_splits, 0U);
@@ -382,14 +386,7 @@ TEST(Delaunay, ManyGeneratedGraphsNearDegenerateAndFarFromTheOrigin) {
     EXPECT_EQ(mesh.triangle_count(), first.triangle_count()) << trial;
     SCOPED_TRACE("constrained, trial " + std::to_string(trial));
     check_delaunay(mesh);
-    std::set<Edge> edges;
-    for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
-      for (int i = 0; i < 3; ++i) edges.insert({mesh.triangles[3 * t + i], mesh.triangles[3 * t + (i + 1) % 3]});
-    for (std::size_t s = 0; s < mesh.segment_count(); ++s)
-      EXPECT_GE(edges.count({mesh.segments[2 * s], mesh.segments[2 * s + 1]}) +
-                    edges.count({mesh.segments[2 * s + 1], mesh.segments[2 * s]}),
-                1U)
-          << trial;
+    expect_segments_are_edges(mesh);
     const auto [h, hull_area] = hull_of(points);
     EXPECT_NEAR(area_of(mesh), hull_area, 1e-9 * hull_area) << trial;
   }
