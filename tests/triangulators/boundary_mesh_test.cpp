@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <random>
 #include <set>
 
 namespace basinmesh::delaunay {
@@ -129,6 +130,62 @@ TEST(BoundaryMesh, ASeededHoleAndTheSeedsRuleGiveMorePoints) {
   EXPECT_NEAR(area_of(finer), 4 - 0.36, 1e-12);
   EXPECT_GT(finer.point_count(), mesh.point_count() * 3 / 2);
   expect_constrained_delaunay(finer);
+}
+
+TEST(BoundaryMesh, GeneratedStarShapedDomainsWithHolesAreMeshedWhole) {
+  // Non-convex borders with sharp spikes, a hole in some, boundary densities varying tenfold: the mesh
+  // covers the polygon's area exactly, keeps every boundary segment, and is constrained Delaunay.
+  std::mt19937_64 random(31);
+  std::uniform_real_distribution<double> radius(0.3, 1.0), unit(0, 1);
+  for (int trial = 0; trial < 25; ++trial) {
+    TriangleMesh2D graph;
+    const int spikes = 5 + trial % 7, per_spike = 4 + trial % 5;
+    std::vector<Vec2> border;
+    for (int k = 0; k < spikes * per_spike; ++k) {
+      const double angle = 2 * std::numbers::pi * k / (spikes * per_spike);
+      const double r = k % per_spike == 0 ? 1.0 : radius(random) * (trial % 2 == 0 ? 1 : 0.5 + 0.5 * unit(random));
+      border.push_back({r * std::cos(angle), r * std::sin(angle)});
+    }
+    double area = 0;
+    for (std::size_t k = 0; k < border.size(); ++k) {
+      const auto& a = border[k];
+      const auto& b = border[(k + 1) % border.size()];
+      area += (a[0] * b[1] - a[1] * b[0]) / 2;
+      graph.points.insert(graph.points.end(), {a[0], a[1]});
+      graph.segments.insert(graph.segments.end(),
+                            {static_cast<std::int32_t>(k), static_cast<std::int32_t>((k + 1) % border.size())});
+      graph.segment_labels.push_back(1);
+    }
+    if (trial % 3 == 0) {  // a small square hole at the centre, much finer than the border
+      const auto first = static_cast<std::int32_t>(graph.point_count());
+      const double h = 0.05;
+      const double corners[4][2] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+      for (int k = 0; k < 4; ++k) {
+        graph.points.insert(graph.points.end(), {corners[k][0], corners[k][1]});
+        graph.segments.insert(graph.segments.end(), {first + k, first + (k + 1) % 4});
+        graph.segment_labels.push_back(2);
+      }
+      area -= 4 * h * h;
+    }
+    BoundaryMeshReport report;
+    const auto mesh = mesh_from_boundary(graph, Region::parity, {}, report);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    EXPECT_NEAR(area_of(mesh), area, 1e-12);
+    EXPECT_EQ(mesh.segment_count(), graph.segment_count());
+    expect_constrained_delaunay(mesh);
+    // Small angles are left where the border itself is sharp (a corner below 60 degrees, the bound of
+    // circumcentre refinement): at most three per such corner (seen here: up to about two).
+    int sharp = 0;
+    for (std::size_t k = 0; k < border.size(); ++k) {
+      const auto& a = border[(k + border.size() - 1) % border.size()];
+      const auto& p = border[k];
+      const auto& b = border[(k + 1) % border.size()];
+      const double ux = a[0] - p[0], uy = a[1] - p[1], wx = b[0] - p[0], wy = b[1] - p[1];
+      const double inside = std::atan2(ux * wy - uy * wx, ux * wx + uy * wy);  // counter-clockwise border
+      sharp += inside < 0 && -inside < std::numbers::pi / 3 ? 1 : 0;
+    }
+    EXPECT_LE(report.below_angle, static_cast<std::size_t>(3 * sharp));
+  }
 }
 
 }  // namespace
