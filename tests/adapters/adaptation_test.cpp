@@ -176,6 +176,52 @@ TEST(P1Error, IsZeroForALinearFunctionAndTheOffsetForAShiftedOne) {
   EXPECT_NEAR(p1_l2_error(mesh, shifted, linear, -1, 1, 200), 0.25 * 2, 1e-12);  // sqrt(0.25^2 * area 4)
 }
 
+TEST(Adaptation, AnLShapedDomainWithACircularFrontKeepsItsShape) {
+  // A non-convex domain, its six corners kept, and a front of width 0.02 along a circle: every pass
+  // gives a valid mesh of the same area, finer along the front than away from it.
+  TriangleMesh2D graph;
+  const double corners[6][2] = {{-1, -1}, {1, -1}, {1, 0}, {0, 0}, {0, 1}, {-1, 1}};
+  for (int k = 0; k < 6; ++k) {
+    graph.points.insert(graph.points.end(), {corners[k][0], corners[k][1]});
+    graph.segments.insert(graph.segments.end(), {k, (k + 1) % 6});
+    graph.segment_labels.push_back(k + 1);
+  }
+  delaunay::BoundaryMeshReport boundary;
+  const auto start = delaunay::mesh_from_boundary(graph, delaunay::Region::parity, {}, boundary);
+  AdaptSettings settings;
+  settings.functions = {"tanh(50 * (x^2 + y^2 - 0.25))", "0.1 * x"};  // two fields: intersected
+  settings.bounds = {0.01, 1e-3, 0.5, 2};
+  for (const auto rule : {Intersection::reduction, Intersection::seed_rule}) {
+    settings.intersection = rule;
+    std::vector<AdaptPass> passes;
+    const auto mesh = adapt(start, settings, passes);
+    ASSERT_EQ(passes.size(), 4U);
+    ASSERT_EQ(mesh.point_data.size(), 2U);
+    EXPECT_EQ(mesh.point_data[0].name, "f1");
+    double area = 0, near_front = 0, far = 0;
+    std::size_t near_count = 0, far_count = 0;
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
+      const auto a = mesh.point(mesh.triangles[3 * t]), b = mesh.point(mesh.triangles[3 * t + 1]),
+                 c = mesh.point(mesh.triangles[3 * t + 2]);
+      const double twice = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      ASSERT_GT(twice, 0);
+      area += twice / 2;
+      const double r = std::hypot((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3);
+      (std::abs(r - 0.5) < 0.02 ? near_front : far) += twice / 2;
+      (std::abs(r - 0.5) < 0.02 ? near_count : far_count) += 1;
+    }
+    EXPECT_NEAR(area, 3, 1e-12);
+    // Triangles on the front are much smaller than the others.
+    EXPECT_LT(near_front / static_cast<double>(near_count), 0.05 * far / static_cast<double>(far_count));
+    for (int k = 0; k < 6; ++k) {  // the corners are still points of the mesh
+      bool found = false;
+      for (std::size_t i = 0; i < mesh.point_count() && !found; ++i)
+        found = mesh.point(i)[0] == corners[k][0] && mesh.point(i)[1] == corners[k][1];
+      EXPECT_TRUE(found) << k;
+    }
+  }
+}
+
 TEST(Adaptation, RefusesAStartWithoutTrianglesOrFunctions) {
   std::vector<AdaptPass> passes;
   AdaptSettings settings;
