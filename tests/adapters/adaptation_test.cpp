@@ -7,6 +7,7 @@
 #include "metric.hpp"
 #include "metric_remesh.hpp"
 #include "p1_error.hpp"
+#include "square_graph.hpp"
 
 #include <gtest/gtest.h>
 
@@ -93,17 +94,7 @@ TEST(Metric, IntersectionHoldsBothAndIsExactOnSharedAxes) {
 }
 
 TriangleMesh2D square_mesh(int per_side, double lo, double hi) {
-  TriangleMesh2D graph;
-  const double corners[5][2] = {{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}, {lo, lo}};
-  for (int side = 0; side < 4; ++side)
-    for (int k = 0; k < per_side; ++k) {
-      const double t = static_cast<double>(k) / per_side;
-      graph.points.insert(graph.points.end(), {corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
-                                               corners[side][1] + t * (corners[side + 1][1] - corners[side][1])});
-      graph.segment_labels.push_back(side + 1);
-    }
-  const auto count = static_cast<std::int32_t>(4 * per_side);
-  for (std::int32_t k = 0; k < count; ++k) graph.segments.insert(graph.segments.end(), {k, (k + 1) % count});
+  const TriangleMesh2D graph = test::square_graph(per_side, lo, hi);
   delaunay::BoundaryMeshReport report;
   return delaunay::mesh_from_boundary(graph, delaunay::Region::parity, {}, report);
 }

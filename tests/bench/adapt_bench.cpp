@@ -9,6 +9,7 @@
 #include "expression.hpp"
 #include "freefem.hpp"
 #include "p1_error.hpp"
+#include "square_graph.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -20,16 +21,7 @@ namespace {
 constexpr const char* kFunction = "10*x^3 + y^3 + atan2(0.01, sin(5*y) - 2*x)";
 
 basinmesh::TriangleMesh2D start_square() {
-  basinmesh::TriangleMesh2D graph;
-  const double corners[5][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}, {-1, -1}};
-  for (int side = 0; side < 4; ++side)
-    for (int k = 0; k < 5; ++k) {
-      const double t = k / 5.0;
-      graph.points.insert(graph.points.end(), {corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
-                                               corners[side][1] + t * (corners[side + 1][1] - corners[side][1])});
-      graph.segment_labels.push_back(side + 1);
-    }
-  for (std::int32_t k = 0; k < 20; ++k) graph.segments.insert(graph.segments.end(), {k, (k + 1) % 20});
+  const auto graph = basinmesh::test::square_graph(5, -1, 1);
   basinmesh::delaunay::BoundaryMeshReport report;
   return basinmesh::delaunay::mesh_from_boundary(graph, basinmesh::delaunay::Region::parity, {}, report);
 }

@@ -5,6 +5,7 @@
 // start-up and the script's parse included: about 0.1 s; skipped when FreeFem++ is not installed).
 #include "boundary_mesh.hpp"
 #include "freefem.hpp"
+#include "square_graph.hpp"
 #include "triangulation.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -47,22 +48,8 @@ void delaunay_cgal(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-basinmesh::TriangleMesh2D unit_square(int per_side) {
-  basinmesh::TriangleMesh2D graph;
-  const double corners[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
-  for (int side = 0; side < 4; ++side)
-    for (int k = 0; k < per_side; ++k) {
-      const double t = static_cast<double>(k) / per_side;
-      graph.points.insert(graph.points.end(), {corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
-                                               corners[side][1] + t * (corners[side + 1][1] - corners[side][1])});
-    }
-  const auto count = static_cast<std::int32_t>(4 * per_side);
-  for (std::int32_t k = 0; k < count; ++k) graph.segments.insert(graph.segments.end(), {k, (k + 1) % count});
-  return graph;
-}
-
 void boundary_mesh_basinmesh(benchmark::State& state) {
-  const auto graph = unit_square(static_cast<int>(state.range(0)));
+  const auto graph = basinmesh::test::square_graph(static_cast<int>(state.range(0)));
   basinmesh::delaunay::BoundaryMeshReport report;
   std::size_t points = 0;
   for (auto _ : state)
