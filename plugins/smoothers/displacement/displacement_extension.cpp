@@ -1,7 +1,7 @@
 #include "displacement_extension.hpp"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <stdexcept>
@@ -40,9 +40,33 @@ std::vector<double> extend_displacement(const TriangleMesh2D& mesh, const std::v
   report.fixed = n - report.free;
   std::vector<double> v = displacement;
   if (report.free > 0) {
+    // The matrix in compressed columns built in place: column 2u + s holds, for every free neighbour u'
+    // of free point u (itself included, sorted), rows 2u' and 2u' + 1. Triplets would take 36 per
+    // triangle: 340 MB at 290,000 points.
+    std::vector<std::vector<std::int32_t>> near(report.free);
+    for (std::size_t t = 0; t < mesh.triangle_count(); ++t)
+      for (int i = 0; i < 3; ++i) {
+        const std::int64_t u = unknown[mesh.triangles[3 * t + i]];
+        if (u < 0) continue;
+        for (int j = 0; j < 3; ++j)
+          if (const std::int64_t w = unknown[mesh.triangles[3 * t + j]]; w >= 0)
+            near[u].push_back(static_cast<std::int32_t>(w));
+      }
     const auto size = static_cast<Eigen::Index>(2 * report.free);
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(mesh.triangle_count() * 36);
+    std::vector<Eigen::Index> outer(static_cast<std::size_t>(size) + 1, 0);
+    for (std::size_t u = 0; u < report.free; ++u) {
+      std::sort(near[u].begin(), near[u].end());
+      near[u].erase(std::unique(near[u].begin(), near[u].end()), near[u].end());
+      for (int column = 0; column < 2; ++column)
+        outer[2 * u + column + 1] = outer[2 * u + column] + static_cast<Eigen::Index>(2 * near[u].size());
+    }
+    std::vector<Eigen::Index> inner(static_cast<std::size_t>(outer.back()));
+    std::vector<double> values(inner.size(), 0.0);
+    for (std::size_t u = 0; u < report.free; ++u)
+      for (int column = 0; column < 2; ++column)
+        for (std::size_t k = 0; k < near[u].size(); ++k)
+          for (int row = 0; row < 2; ++row)
+            inner[static_cast<std::size_t>(outer[2 * u + column]) + 2 * k + row] = 2 * near[u][k] + row;
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
     for (std::size_t t = 0; t < mesh.triangle_count(); ++t) {
       const std::int32_t* p = &mesh.triangles[3 * t];
@@ -54,27 +78,31 @@ std::vector<double> extend_displacement(const TriangleMesh2D& mesh, const std::v
                               {(c[1] - a[1]) / twice, (a[0] - c[0]) / twice},
                               {(a[1] - b[1]) / twice, (b[0] - a[0]) / twice}};
       const double area = twice / 2;
-      for (int i = 0; i < 3; ++i)
-        for (int r = 0; r < 2; ++r) {
-          const std::int64_t row = unknown[p[i]];
-          if (row < 0) continue;
-          for (int j = 0; j < 3; ++j)
-            for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < 3; ++j)
+        for (int s = 0; s < 2; ++s) {
+          const std::int64_t column = unknown[p[j]];
+          for (int i = 0; i < 3; ++i)
+            for (int r = 0; r < 2; ++r) {
+              const std::int64_t row = unknown[p[i]];
+              if (row < 0) continue;
               // grad(phi_i e_r) : grad(phi_j e_s) + lambda div(phi_i e_r) div(phi_j e_s)
               const double k =
                   area * ((r == s ? g[i][0] * g[j][0] + g[i][1] * g[j][1] : 0.0) + lambda * g[i][r] * g[j][s]);
-              const std::int64_t column = unknown[p[j]];
-              if (column >= 0)
-                entries.emplace_back(static_cast<Eigen::Index>(2 * row + r), static_cast<Eigen::Index>(2 * column + s),
-                                     k);
-              else
+              if (column < 0) {
                 rhs(static_cast<Eigen::Index>(2 * row + r)) -= k * displacement[2 * static_cast<std::size_t>(p[j]) + s];
+                continue;
+              }
+              const auto& list = near[column];
+              const auto at = std::lower_bound(list.begin(), list.end(), static_cast<std::int32_t>(row)) - list.begin();
+              values[static_cast<std::size_t>(outer[2 * column + s]) + 2 * static_cast<std::size_t>(at) + r] += k;
             }
         }
     }
-    Eigen::SparseMatrix<double> matrix(size, size);
-    matrix.setFromTriplets(entries.begin(), entries.end());
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
+    const Eigen::Map<const Eigen::SparseMatrix<double, Eigen::ColMajor, Eigen::Index>> mapped(
+        size, size, outer.back(), outer.data(), inner.data(), values.data());
+    const Eigen::SparseMatrix<double> matrix = mapped;
+    // CHOLMOD's supernodal Cholesky, as smoothers.laplacian's direct solver.
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> solver(matrix);
     if (solver.info() != Eigen::Success) throw std::runtime_error("the displacement system could not be factorised");
     const Eigen::VectorXd x = solver.solve(rhs);
     for (std::size_t i = 0; i < n; ++i)
