@@ -4,6 +4,7 @@
 #include "boundary_mesh.hpp"
 #include "expression.hpp"
 #include "hessian_recovery.hpp"
+#include "horizon_adaptation.hpp"
 #include "metric.hpp"
 #include "metric_remesh.hpp"
 #include "p1_error.hpp"
@@ -210,6 +211,47 @@ TEST(Adaptation, AnLShapedDomainWithACircularFrontKeepsItsShape) {
         found = mesh.point(i)[0] == corners[k][0] && mesh.point(i)[1] == corners[k][1];
       EXPECT_TRUE(found) << k;
     }
+  }
+}
+
+TEST(HorizonAdaptation, ACurvedHorizonKeepsItsHeightsWithFewerTriangles) {
+  // A 101 x 101 grid on z = 50 sin(x / 300) cos(y / 200) over 2 km x 2 km, like a surface grid's
+  // horizon: adapted to within about a metre, with far fewer triangles, every node still close.
+  Surface horizon;
+  horizon.name = "dome";
+  std::vector<OpenMesh::VertexHandle> v;
+  for (int j = 0; j <= 100; ++j)
+    for (int i = 0; i <= 100; ++i) {
+      const double x = 20.0 * i, y = 20.0 * j;
+      v.push_back(horizon.mesh.add_vertex({x, y, 50 * std::sin(x / 300) * std::cos(y / 200)}));
+    }
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) {
+      horizon.mesh.add_face(v[101 * j + i], v[101 * j + i + 1], v[101 * (j + 1) + i + 1]);
+      horizon.mesh.add_face(v[101 * j + i], v[101 * (j + 1) + i + 1], v[101 * (j + 1) + i]);
+    }
+  AdaptSettings settings;
+  settings.bounds = {1.0, 5.0, 500.0, 0};
+  settings.passes = 2;
+  HorizonAdaptReport report;
+  adapt_horizon(horizon, settings, report);
+  EXPECT_EQ(report.triangles_before, 20000U);
+  EXPECT_LT(report.triangles_after, 8000U);
+  EXPECT_LT(report.max_vertical_error, 2.0);
+  EXPECT_EQ(horizon.mesh.n_faces(), report.triangles_after);
+  EXPECT_EQ(horizon.face_part.size(), horizon.mesh.n_faces());
+  double area = 0;
+  for (const auto f : horizon.mesh.faces()) {
+    auto it = horizon.mesh.cfv_iter(f);
+    const auto a = horizon.mesh.point(*it++), b = horizon.mesh.point(*it++), c = horizon.mesh.point(*it);
+    const double twice = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    EXPECT_GT(twice, 0);
+    area += twice / 2;
+  }
+  EXPECT_NEAR(area, 2000.0 * 2000.0, 1e-6);
+  for (const auto w : horizon.mesh.vertices()) {  // every new point lies on the surface's own triangles
+    const auto p = horizon.mesh.point(w);
+    EXPECT_NEAR(p[2], 50 * std::sin(p[0] / 300) * std::cos(p[1] / 200), 0.5);
   }
 }
 
