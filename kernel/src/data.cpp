@@ -24,6 +24,13 @@ std::string_view to_string(SurfaceRole role) {
   return "unknown";
 }
 
+Surface& BasinModel::horizon(std::int64_t index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= horizons.size())
+    throw std::invalid_argument("horizon " + std::to_string(index) + " does not exist: the model has " +
+                                std::to_string(horizons.size()) + " horizons");
+  return horizons[static_cast<std::size_t>(index)];
+}
+
 std::vector<Surface>& BasinModel::surfaces(SurfaceRole role) {
   switch (role) {
     case SurfaceRole::horizon:

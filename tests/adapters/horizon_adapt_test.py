@@ -14,20 +14,9 @@ SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
 SHARED = Path(os.environ.get("BASINMESH_SHARED_DIR", SOURCE.parent / "shared")) / "data" / "xtgeo"
 BIN = os.environ["BASINMESH_BIN"]
 sys.path.insert(0, str(SOURCE / "tests" / "support"))
-from testing import TempDirTestCase  # noqa: E402
+from testing import TempDirTestCase, read_vtp_triangles  # noqa: E402
 
 GRID = SHARED / "01_topreek_rota.gri"
-
-
-def read_vtp(path):
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-
-    reader = vtk.vtkXMLPolyDataReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    data = reader.GetOutput()
-    return vtk_to_numpy(data.GetPoints().GetData()), vtk_to_numpy(data.GetPolys().GetConnectivityArray()).reshape(-1, 3)
 
 
 def every_second_node(points):
@@ -68,7 +57,7 @@ class HorizonAdapt(TempDirTestCase):
         said = re.search(r"(\d+) triangles -> (\d+) \((\d+) points\); largest vertical distance to its former nodes "
                          r"([0-9.e+-]+)", r.stderr)
         self.assertIsNotNone(said, r.stderr)
-        fine, adapted_triangles = read_vtp(self.tmp / "grid.vtp"), read_vtp(self.tmp / "adapted.vtp")[1]
+        fine, adapted_triangles = read_vtp_triangles(self.tmp / "grid.vtp"), read_vtp_triangles(self.tmp / "adapted.vtp")[1]
         self.assertEqual(int(said.group(1)), len(fine[1]))
         self.assertEqual(int(said.group(2)), len(adapted_triangles))
         coarse_triangles, coarse_error = every_second_node(fine[0])

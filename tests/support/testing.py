@@ -55,3 +55,19 @@ def report(failures):
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0
+
+
+def read_vtp_triangles(path):
+    """The points and triangles of a VTK XML PolyData file, read with VTK's reader (AssertionError if a polygon
+    is not a triangle)."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    data = reader.GetOutput()
+    polys = data.GetPolys()
+    assert np.all(np.diff(vtk_to_numpy(polys.GetOffsetsArray())) == 3), f"{path}: a polygon is not a triangle"
+    return vtk_to_numpy(data.GetPoints().GetData()), vtk_to_numpy(polys.GetConnectivityArray()).reshape(-1, 3)

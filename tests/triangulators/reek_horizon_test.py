@@ -14,7 +14,7 @@ SOURCE = Path(os.environ["BASINMESH_SOURCE_DIR"])
 SHARED = Path(os.environ.get("BASINMESH_SHARED_DIR", SOURCE.parent / "shared")) / "data" / "xtgeo"
 BIN = os.environ["BASINMESH_BIN"]
 sys.path.insert(0, str(SOURCE / "tests" / "support"))
-from testing import TempDirTestCase  # noqa: E402
+from testing import TempDirTestCase, read_vtp_triangles  # noqa: E402
 
 GRID = SHARED / "01_topreek_rota.gri"
 POLYGONS = SHARED / "top_upper_reek_faultpoly.xyz"
@@ -66,17 +66,7 @@ class ReekHorizon(TempDirTestCase):
                          r.stderr)
         self.assertIsNotNone(info, r.stderr)
         self.assertEqual(int(info.group(3)), 7)
-        import vtk
-        from vtk.util.numpy_support import vtk_to_numpy
-
-        reader = vtk.vtkXMLPolyDataReader()
-        reader.SetFileName(str(self.tmp / "top.vtp"))
-        reader.Update()
-        data = reader.GetOutput()
-        points = vtk_to_numpy(data.GetPoints().GetData())
-        polys = data.GetPolys()
-        self.assertTrue(np.all(np.diff(vtk_to_numpy(polys.GetOffsetsArray())) == 3))
-        triangles = vtk_to_numpy(polys.GetConnectivityArray()).reshape(-1, 3)
+        points, triangles = read_vtp_triangles(self.tmp / "top.vtp")
         self.assertEqual(len(points), int(info.group(1)))
         self.assertEqual(len(triangles), int(info.group(2)))
         # 178,851 grid nodes: fewer now (the holes', and those beside the polygons), plus the polygon points.

@@ -121,15 +121,11 @@ class HorizonAdapter final : public Stage {
   void run(RunContext& ctx) override {
     const auto& p = ctx.params();
     auto model = std::make_shared<BasinModel>(*ctx.in<BasinModel>("model"));
-    const auto index = static_cast<std::size_t>(p.integer("horizon"));
-    if (index >= model->horizons.size())
-      throw std::invalid_argument("horizon " + std::to_string(index) + " does not exist: the model has " +
-                                  std::to_string(model->horizons.size()) + " horizons");
     AdaptSettings settings;
     settings.bounds = {p.real("error"), p.real("h_min"), p.real("h_max"), 0};
     settings.passes = static_cast<int>(p.integer("passes"));
     HorizonAdaptReport report;
-    auto& horizon = model->horizons[index];
+    auto& horizon = model->horizon(p.integer("horizon"));
     adapt_horizon(horizon, settings, report);
     char numbers[200];
     std::snprintf(numbers, sizeof numbers, "largest vertical distance to its former nodes %.4g, root mean square %.4g",

@@ -32,24 +32,6 @@ TriangleMesh2D plan_of(const TriMesh& mesh, std::vector<double>& z) {
   return plan;
 }
 
-// A P1 field on a planar mesh, evaluated anywhere in it (NaN outside).
-class P1Field {
- public:
-  P1Field(const TriangleMesh2D& mesh, const std::vector<double>& values)
-      : mesh_(mesh), values_(values), locator_(mesh.points, mesh.triangles) {}
-  double operator()(double x, double y) const {
-    const auto hit = locator_.locate({x, y}, true);
-    if (hit.triangle < 0) return std::nan("");
-    const std::int32_t* v = &mesh_.triangles[3 * static_cast<std::size_t>(hit.triangle)];
-    return hit.weights[0] * values_[v[0]] + hit.weights[1] * values_[v[1]] + hit.weights[2] * values_[v[2]];
-  }
-
- private:
-  const TriangleMesh2D& mesh_;
-  const std::vector<double>& values_;
-  delaunay::PlanarLocator locator_;
-};
-
 }  // namespace
 
 void adapt_horizon(Surface& horizon, const AdaptSettings& settings, HorizonAdaptReport& report) {
@@ -59,19 +41,20 @@ void adapt_horizon(Surface& horizon, const AdaptSettings& settings, HorizonAdapt
   if (plan.triangle_count() == 0) throw std::invalid_argument("horizon " + horizon.name + " has no triangles");
   if (plan.segment_count() == 0) throw std::invalid_argument("horizon " + horizon.name + " has no border");
   report.triangles_before = plan.triangle_count();
-  const P1Field height(plan, z);
-  const auto adapted = adapt(plan, {Field(std::cref(height))}, settings, report.passes);
+  const delaunay::PlanarLocator on_horizon(plan.points, plan.triangles);
+  const Field height = [&](double x, double y) { return on_horizon.interpolate({x, y}, z, true); };
+  const auto adapted = adapt(plan, {height}, settings, report.passes);
   const auto& new_z = adapted.point_data[0].values;
   for (double v : new_z)
     if (std::isnan(v)) throw std::logic_error("adapters.horizon: a new point of horizon " + horizon.name + " left it");
   report.triangles_after = adapted.triangle_count();
   report.points_after = adapted.point_count();
   // The new surface against the former nodes.
-  const P1Field surface(adapted, new_z);
+  const delaunay::PlanarLocator on_adapted(adapted.points, adapted.triangles);
   double sum = 0;
   std::size_t count = 0;
   for (std::size_t i = 0; i < z.size(); ++i) {
-    const double s = surface(plan.points[2 * i], plan.points[2 * i + 1]);
+    const double s = on_adapted.interpolate(plan.point(i), new_z, true);
     if (std::isnan(s)) continue;  // a border node the new border cuts off, by rounding
     const double d = std::abs(s - z[i]);
     report.max_vertical_error = std::max(report.max_vertical_error, d);

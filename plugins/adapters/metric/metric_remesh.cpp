@@ -1,6 +1,7 @@
 #include "metric_remesh.hpp"
 
 #include "exact_predicates.hpp"
+#include "planar_locator.hpp"
 #include "spatial_sort.hpp"
 #include "triangulate.hpp"
 
@@ -24,11 +25,8 @@ class MetricField {
     const std::int32_t t = tri_.find(p);
     if (t == Triangulation::kNone) return nearest(p);
     const std::int32_t ids[3] = {tri_.vertex(3 * t), tri_.vertex(3 * t + 1), tri_.vertex(3 * t + 2)};
-    const Vec2 &a = tri_.point(ids[0]), &b = tri_.point(ids[1]), &c = tri_.point(ids[2]);
-    const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    const double la = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / area;
-    const double lb = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / area;
-    return metric_[ids[0]] * la + metric_[ids[1]] * lb + metric_[ids[2]] * (1 - la - lb);
+    const auto w = delaunay::barycentric(tri_.point(ids[0]), tri_.point(ids[1]), tri_.point(ids[2]), p);
+    return metric_[ids[0]] * w[0] + metric_[ids[1]] * w[1] + metric_[ids[2]] * w[2];
   }
 
  private:

@@ -17,13 +17,8 @@ double p1_l2_error(const TriangleMesh2D& mesh, const std::vector<double>& values
     for (int i = 0; i < n; ++i) {
       const Vec2 p{lo + i * h, lo + j * h};
       const double exact = f(p[0], p[1]);
-      const auto hit = locator.locate(p);
-      double error = exact;  // outside the mesh: the whole value is the error
-      if (hit.triangle >= 0) {
-        const std::int32_t* v = &mesh.triangles[3 * static_cast<std::size_t>(hit.triangle)];
-        error = hit.weights[0] * values[v[0]] + hit.weights[1] * values[v[1]] + hit.weights[2] * values[v[2]] - exact;
-      }
-      e[static_cast<std::size_t>(j) * n + i] = error;
+      const double field = locator.interpolate(p, values);
+      e[static_cast<std::size_t>(j) * n + i] = std::isnan(field) ? exact : field - exact;  // outside: all of it
     }
   // Exact integral of the square of a linear function over a triangle: area / 6 (sum of squares and of products).
   const auto triangle = [](double a, double b, double c) { return a * a + b * b + c * c + a * b + b * c + c * a; };

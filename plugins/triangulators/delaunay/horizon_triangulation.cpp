@@ -28,11 +28,8 @@ double height_at(const Triangulation& tri, const std::vector<double>& z, const V
   const std::int32_t t = tri.find(p);
   if (t == Triangulation::kNone) return std::nan("");
   const std::int32_t ids[3] = {tri.vertex(3 * t), tri.vertex(3 * t + 1), tri.vertex(3 * t + 2)};
-  const Vec2 &a = tri.point(ids[0]), &b = tri.point(ids[1]), &c = tri.point(ids[2]);
-  const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-  const double la = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / area;
-  const double lb = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / area;
-  return la * z[ids[0]] + lb * z[ids[1]] + (1 - la - lb) * z[ids[2]];
+  const auto w = barycentric(tri.point(ids[0]), tri.point(ids[1]), tri.point(ids[2]), p);
+  return w[0] * z[ids[0]] + w[1] * z[ids[1]] + w[2] * z[ids[2]];
 }
 
 struct Rings {
@@ -154,14 +151,10 @@ void triangulate_horizon(Surface& horizon, const PolylineSet& polygons, double c
   std::vector<std::int32_t> faces;
   for (const auto f : mesh.faces())
     for (const auto v : mesh.fv_range(f)) faces.push_back(v.idx());
-  const std::vector<double> node_xy(all.graph.points.begin(), all.graph.points.end());
+  const std::vector<double> node_xy(all.graph.points.begin(), all.graph.points.end());  // all.graph grows below
+  const std::vector<double> node_z = all.z;
   const PlanarLocator on_horizon(node_xy, faces);
-  const auto horizon_z = [&](const Vec2& p) {
-    const auto hit = on_horizon.locate(p);
-    if (hit.triangle < 0) return std::nan("");
-    const std::int32_t* v = &faces[3 * static_cast<std::size_t>(hit.triangle)];
-    return hit.weights[0] * all.z[v[0]] + hit.weights[1] * all.z[v[1]] + hit.weights[2] * all.z[v[2]];
-  };
+  const auto horizon_z = [&](const Vec2& p) { return on_horizon.interpolate(p, node_z); };
   for (const auto& line : polygons.lines) {
     // Closed by its flag, or by ending where it starts (as RMS and xtgeo write polygons).
     auto points = line.points;

@@ -72,11 +72,8 @@ PlanarLocator::Hit PlanarLocator::locate(const Vec2& p, bool nearest) const {
         for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
           const std::int32_t* v = &triangles_[3 * static_cast<std::size_t>(items_[k])];
           const Vec2 a = at(v[0]), q = at(v[1]), c = at(v[2]);
-          const double area = (q[0] - a[0]) * (c[1] - a[1]) - (q[1] - a[1]) * (c[0] - a[0]);
-          if (area == 0) continue;
-          const double la = ((q[0] - p[0]) * (c[1] - p[1]) - (q[1] - p[1]) * (c[0] - p[0])) / area;
-          const double lb = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / area;
-          const double lc = 1 - la - lb;
+          if ((q[0] - a[0]) * (c[1] - a[1]) == (q[1] - a[1]) * (c[0] - a[0])) continue;  // flat
+          const auto [la, lb, lc] = barycentric(a, q, c, p);
           constexpr double kSlack = -1e-12;  // a point on an edge, up to rounding, is in
           if (la >= kSlack && lb >= kSlack && lc >= kSlack) return {items_[k], {la, lb, lc}};
           if (const double low = std::min({la, lb, lc}); nearest && low > best_low) {
@@ -86,6 +83,13 @@ PlanarLocator::Hit PlanarLocator::locate(const Vec2& p, bool nearest) const {
         }
       }
   return best;
+}
+
+double PlanarLocator::interpolate(const Vec2& p, std::span<const double> values, bool nearest) const {
+  const Hit hit = locate(p, nearest);
+  if (hit.triangle < 0) return std::nan("");
+  const std::int32_t* v = &triangles_[3 * static_cast<std::size_t>(hit.triangle)];
+  return hit.weights[0] * values[v[0]] + hit.weights[1] * values[v[1]] + hit.weights[2] * values[v[2]];
 }
 
 }  // namespace basinmesh::delaunay

@@ -11,6 +11,14 @@
 
 namespace basinmesh::delaunay {
 
+// The barycentric weights of p in triangle a b c (extrapolating outside it).
+inline std::array<double, 3> barycentric(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p) {
+  const double area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  const double la = ((b[0] - p[0]) * (c[1] - p[1]) - (b[1] - p[1]) * (c[0] - p[0])) / area;
+  const double lb = ((c[0] - p[0]) * (a[1] - p[1]) - (c[1] - p[1]) * (a[0] - p[0])) / area;
+  return {la, lb, 1 - la - lb};
+}
+
 class PlanarLocator {
  public:
   // `points`: x y per point; `triangles`: 3 point ids each. Both must outlive the locator.
@@ -24,6 +32,8 @@ class PlanarLocator {
   // outside of among those of its cell, or of the nearest ring of cells (up to 3) that has any, the
   // weights extrapolating; -1 when none has.
   [[nodiscard]] Hit locate(const Vec2& p, bool nearest = false) const;
+  // The P1 field of `values` (one per point) at p, NaN where locate finds no triangle.
+  [[nodiscard]] double interpolate(const Vec2& p, std::span<const double> values, bool nearest = false) const;
 
  private:
   [[nodiscard]] std::size_t cell(double v, int axis) const;

@@ -137,12 +137,8 @@ class HorizonTriangulator final : public Stage {
 
   void run(RunContext& ctx) override {
     auto model = std::make_shared<BasinModel>(*ctx.in<BasinModel>("model"));
-    const auto index = static_cast<std::size_t>(ctx.params().integer("horizon"));
-    if (index >= model->horizons.size())
-      throw std::invalid_argument("horizon " + std::to_string(index) + " does not exist: the model has " +
-                                  std::to_string(model->horizons.size()) + " horizons");
     HorizonTriangulationReport report;
-    auto& horizon = model->horizons[index];
+    auto& horizon = model->horizon(ctx.params().integer("horizon"));
     triangulate_horizon(horizon, *ctx.in<PolylineSet>("polygons"), ctx.params().real("clearance"), report);
     char numbers[200];
     std::snprintf(

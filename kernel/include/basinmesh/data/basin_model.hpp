@@ -62,6 +62,9 @@ class BASINMESH_API BasinModel : public DataOf<BasinModel> {
 
   [[nodiscard]] std::vector<Surface>& surfaces(SurfaceRole role);
   [[nodiscard]] const std::vector<Surface>& surfaces(SurfaceRole role) const;
+  // Horizon `index` (top to bottom); std::invalid_argument "horizon I does not exist: the model has N
+  // horizons" past the last, for the stages that take a horizon by its index.
+  [[nodiscard]] Surface& horizon(std::int64_t index);
   [[nodiscard]] std::size_t surface_count() const { return horizons.size() + faults.size() + boundaries.size(); }
 };
 
