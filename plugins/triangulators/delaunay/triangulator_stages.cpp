@@ -15,6 +15,15 @@ const EnumChoices<Region>& region_choices() {
   return choices;
 }
 
+// The hole seeds that carved nothing, as both carving stages report them.
+void warn_about_seeds(RunContext& ctx, const TriangulateReport& report) {
+  if (report.stray_holes > 0)
+    ctx.warn(std::to_string(report.stray_holes) + " hole seeds outside the convex hull were ignored");
+  if (report.seeds_on_segments > 0)
+    ctx.warn(std::to_string(report.seeds_on_segments) +
+             " hole seeds on a segment were ignored (which side is the hole?)");
+}
+
 class DelaunayTriangulator final : public Stage {
  public:
   static StageDescriptor describe() {
@@ -45,11 +54,7 @@ class DelaunayTriangulator final : public Stage {
              " duplicate points merged, " + std::to_string(r.segment_splits) + " segment cuts at points on them, " +
              std::to_string(r.duplicate_segments) + " repeated or empty segments, " + std::to_string(report.carved) +
              " triangles carved, " + std::to_string(report.unused_points) + " points unused");
-    if (report.stray_holes > 0)
-      ctx.warn(std::to_string(report.stray_holes) + " hole seeds outside the convex hull were ignored");
-    if (report.seeds_on_segments > 0)
-      ctx.warn(std::to_string(report.seeds_on_segments) +
-               " hole seeds on a segment were ignored (which side is the hole?)");
+    warn_about_seeds(ctx, report);
     ctx.out("mesh", std::move(mesh));
   }
 };
@@ -102,6 +107,7 @@ class BoundaryMesher final : public Stage {
     ctx.info(std::to_string(mesh.triangle_count()) + " triangles, " + std::to_string(mesh.point_count()) + " points (" +
              std::to_string(report.midpoints) + " midpoints in " + std::to_string(report.split_passes) + " passes, " +
              std::to_string(report.circumcentres) + " circumcentres); smallest angle " + angle + " degrees");
+    warn_about_seeds(ctx, report.triangulation);
     if (report.below_angle > 0)
       ctx.warn(std::to_string(report.below_angle) + " triangles have an angle below " +
                std::to_string(static_cast<int>(settings.min_angle)) +
